@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(colibri VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Flight dynamics of rotorcraft-based multirotor UAS")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(COLIBRI_BUILD_TESTS "Build the unit and verification tests" ON)
+option(COLIBRI_BUILD_EXAMPLES "Build the example programs" ON)
+option(COLIBRI_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(COLIBRI_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
+option(COLIBRI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(ColibriCompilerOptions)
+
+# Every dependency is a Debian 12 package found through its own CMake config.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(urdfdom REQUIRED)
+
+add_subdirectory(src)
+
+if(COLIBRI_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(COLIBRI_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(COLIBRI_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,10 @@
+# Builds in the colibri tree, or on its own against an installed colibri:
+#   cmake -S examples/host_app -B build-host -DCMAKE_PREFIX_PATH=<install prefix>
+cmake_minimum_required(VERSION 3.25)
+project(colibri_host_app LANGUAGES CXX)
+if(NOT TARGET colibri::colibri)
+  find_package(colibri REQUIRED)
+endif()
+add_executable(host_app main.cpp)
+target_link_libraries(host_app PRIVATE colibri::colibri)
+target_compile_features(host_app PRIVATE cxx_std_17)

@@ -1,0 +1,131 @@
+#pragma once
+/// @file
+/// `DiskRotor`: solid-disk rotor from blade-element theory integrated over the
+/// disk, with uniform momentum inflow (SPEC §5.2).
+///
+/// At Nψ azimuths and N_r Gauss stations on [x₀, 1] (x₀ = root cutout) the
+/// velocity of each blade element relative to the air, in the hub frame H
+/// (rotor_common.hpp), is
+///
+///     W = v_H + ω_H × ρ + Ω ∂ρ/∂ψ + v_i ẑ_H,    ρ = r R e(ψ, β),
+///     U_T = W · t̂,  U_P = W · n̂,   α = θ − atan2(U_P, U_T),
+///
+/// with e the flapped span direction, t̂ the direction of rotation and n̂ the
+/// blade normal. Section loads per unit span L = ½ρU²c c_l, D = ½ρU²c c_d with
+/// c_l = (a/2) sin 2α (= a α for small α, bounded and π-periodic like a flat
+/// plate in reverse flow) and c_d = d₀ + d₂ sin²α. The option `small_angle`
+/// uses the classical forms instead — dF_n = ½ρca(θU_T² − U_P U_T),
+/// dF_t = ½ρca(θU_P U_T − U_P²) + ½ρc d₀ U_T² — which reproduce the textbook
+/// closed forms (Johnson, *Helicopter Theory*, ch. 5) term by term.
+/// Hub loads are Nb times the azimuthal mean of the blade loads.
+///
+/// **Inflow.** One algebraic state λ_i (induced inflow ratio, v_i = λ_i Ω R),
+/// with the Glauert momentum row 2 λ_i √(μ² + λ²) − C_T = 0, λ = λ_c + λ_i. The
+/// row stays regular at zero thrust because C_T comes from blade elements in the
+/// same λ (∂C_T/∂λ_i = −σa/4 in hover). Not valid in the vortex-ring state.
+///
+/// **Flapping** (`flap = kHinged`): the quasi-steady first-harmonic flap motion
+/// β0, β1c, β1s of a centrally hinged blade with root spring K_β is found by
+/// harmonic balance of the exact flap-moment equation about the hinge,
+///     M_aero − I_β (e × A) · â − K_β (β − β_p) = 0,
+///     A = Ω² e″ + Ω̇ e′ + 2Ω ω_H × e′ + ω̇_H × e + ω_H × (ω_H × e),
+/// which carries the body angular-rate and acceleration coupling; for a uniform
+/// blade in vacuum it gives ν_β² = 1 + K_β/(I_β Ω²). The hub receives the spring
+/// moments (a centre-spring equivalent of hinge offset) and the shaft torque.
+/// `flap = kRigid` (propellers) transmits the full aerodynamic hub moment —
+/// the edgewise-flow rolling and pitching moments.
+///
+/// | owns (algebraic) | lambda_i [-], (beta0 beta1c beta1s [rad]), thrust [N], torque [N m],
+/// |                  | Fx Fy Fz [N] (body), Mx My Mz [N m] (body, about the CG)       |
+/// | params           | omega (constant speed), theta0 theta1c theta1s (when not mixed) |
+/// | reads            | body u v w p q r phi theta psi z, (d/dt p q r), Ω source, mixed pitch |
+/// | outputs          | omega, rpm, power, ct, cp, ct_over_sigma, mu, lambda            |
+
+#include <string>
+
+#include "colibri/blocks/rotor_common.hpp"
+#include "colibri/core/block.hpp"
+
+namespace colibri {
+
+enum class FlapModel { kRigid, kHinged };
+
+struct DiskRotorConfig {
+  std::string name;
+  std::string body = "body";  ///< name of the rigid body block
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< hub from CG, body FRD [m]
+  Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  ///< R_BL
+  RotationSense sense = RotationSense::kCcw;
+  SpeedSource speed;
+  double omega_min = 0.0;  ///< rad/s; below it the model refuses (default 5 % nominal)
+
+  int num_blades = 2;
+  double radius = 0.0;       ///< m
+  double chord = 0.0;        ///< m, constant
+  double twist = 0.0;        ///< rad, linear root-to-tip: θ_tw r/R
+  double root_cutout = 0.0;  ///< fraction of R
+  double lift_slope = 5.73;  ///< 1/rad
+  double drag0 = 0.01;       ///< c_d at zero lift
+  double drag2 = 0.0;        ///< c_d growth: c_d = d₀ + d₂ sin²α
+  double rotor_inertia = 0.0;  ///< kg m², polar, of everything spinning with Ω
+
+  double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  ///< rad, fixed pitch values
+  /// Effector names when pitch is mixed (empty: the fixed value, a parameter).
+  std::string theta0_effector, theta1c_effector, theta1s_effector;
+
+  FlapModel flap = FlapModel::kRigid;
+  double flap_inertia = 0.0;    ///< kg m², per blade about the hinge (hinged)
+  double flap_stiffness = 0.0;  ///< N m/rad, root spring (hinged)
+  double precone = 0.0;         ///< rad
+
+  int radial_points = 8;
+  int azimuth_points = 24;
+  bool small_angle = false;
+};
+
+class DiskRotor final : public Block {
+ public:
+  explicit DiskRotor(DiskRotorConfig config);
+  std::string type_name() const override { return "DiskRotor"; }
+  const DiskRotorConfig& config() const { return config_; }
+  double solidity() const { return sigma_; }
+
+  /// Local state indices.
+  int lambda_index() const { return 0; }
+  int thrust_index() const { return thrust_; }
+
+  template <typename T>
+  void Residual(const EvalContext& ctx, const LocalView<T>& in, T* r) const;
+  template <typename T>
+  void Outputs(const EvalContext& ctx, const LocalView<T>& in, T* y) const;
+
+  /// Rotor loads at a local vector, with the induced inflow and flapping taken
+  /// from the states (the residual rows compare these to the load states).
+  template <typename T>
+  struct Loads {
+    Vector3<T> force_b, moment_b;  // body axes, moment about CG
+    T thrust, torque, ct, inflow_residual, omega, mu, lambda, rho;
+    T flap[3];
+  };
+  template <typename T>
+  Loads<T> CalcLoads(const EvalContext& ctx, const LocalView<T>& in) const;
+
+  COLIBRI_AUTODIFF_BLOCK()
+
+  DiskRotorConfig config_;
+  Eigen::Matrix3d g_;  // hub frame in body components
+  double det_g_ = 1.0;
+  double sigma_ = 0.0;
+  double force_ref_ = 1.0;
+  Eigen::VectorXd r_nodes_, r_weights_;
+  Eigen::VectorXd cos_psi_, sin_psi_;
+  // local indices
+  int beta_ = -1, thrust_ = -1, torque_ = -1, force_ = -1, moment_ = -1;
+  int p_omega_ = -1, p_theta_[3] = {-1, -1, -1};
+  int ref_body_ = -1, ref_body_dot_ = -1, ref_omega_ = -1, ref_omega_dot_ = -1;
+  int ref_theta_[3] = {-1, -1, -1};
+};
+
+}  // namespace colibri
+
+#include "colibri/blocks/disk_rotor_impl.hpp"

@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// Exceptions thrown by colibri. Every message names what is wrong and where.
+
+#include <stdexcept>
+#include <string>
+
+namespace colibri {
+
+/// Base class of all colibri errors.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A block or aircraft was configured with a non-physical or inconsistent value.
+class ConfigError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// The model is undefined at the state it was asked to evaluate (for example a
+/// rotor speed below its stated minimum, or a NaN in a residual). Integrators
+/// treat this as a recoverable failure and retry with a smaller step.
+class ModelError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A solver failed (trim not converged, integration failure, singular system).
+class SolverError : public Error {
+ public:
+  using Error::Error;
+};
+
+}  // namespace colibri

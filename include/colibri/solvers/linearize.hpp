@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// Linearization about an operating point (SPEC §6.3).
+///
+/// In deviation form F_ẋ δẋ + F_x δx + F_u δu = 0. With differential states x_d
+/// and algebraic states z, the matrix M = [∂F/∂ẋ_d | ∂F/∂z] is solved for
+///     [δẋ_d; δz] = −M⁻¹ (F_x_d δx_d + F_u δu),
+/// giving A, B (rows of δẋ_d) and the algebraic map δz = Z_x δx_d + Z_u δu.
+/// E = ∂F/∂ẋ is singular whenever algebraic states exist, so A = −E⁻¹F_x is not
+/// the formula; M must be nonsingular (index 1), and a clear error says so when
+/// it is not. Outputs y = h(ẋ, x, u) give
+///     C = H_ẋd A + H_xd + H_z Z_x,   D = H_ẋd B + H_u + H_z Z_u.
+///
+/// Inputs are the pilot inputs (through the SAS and mixer) or the effectors
+/// directly (the mixer's rows are removed and its effector states become the
+/// inputs). `bare_airframe` disengages every SAS.
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "colibri/core/aircraft.hpp"
+
+namespace colibri {
+
+struct LinearizeOptions {
+  enum class Inputs { kPilot, kEffectors };
+  Inputs inputs = Inputs::kPilot;
+  /// Output names: any state (differential or algebraic) or derived output.
+  std::vector<std::string> outputs;
+  bool bare_airframe = false;
+};
+
+struct Mode {
+  std::complex<double> eigenvalue;
+  double frequency = 0.0;  ///< rad/s, |λ|
+  double damping = 1.0;    ///< −Re λ / |λ|
+  std::vector<std::string> dominant_states;
+};
+
+struct LinearModel {
+  std::vector<std::string> states, inputs, outputs;
+  Eigen::MatrixXd A, B, C, D;
+  std::vector<Mode> modes;
+  OperatingPoint op;
+};
+
+LinearModel Linearize(const Aircraft& aircraft, const OperatingPoint& op,
+                      const LinearizeOptions& options = {});
+
+/// Eigenvalues of A with frequency, damping and the (up to three) states whose
+/// scaled eigenvector components dominate, sorted by frequency.
+std::vector<Mode> ComputeModes(const Eigen::MatrixXd& a, const std::vector<std::string>& names,
+                               const Eigen::VectorXd& scales);
+
+}  // namespace colibri

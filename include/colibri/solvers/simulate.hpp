@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Time marching with SUNDIALS IDA (SPEC §6.2).
+///
+/// IDA integrates F(ẋ, x, u(t), p(t), t) = 0 from a consistent initial point
+/// (normally a trim). Signals add to the initial inputs (pilot inputs) or to
+/// parameters (overrides such as a rotor speed or a motor voltage). Every
+/// discontinuity is a stop time: IDA integrates to it, re-initializes, and
+/// recomputes consistent algebraic states with IDACalcIC. Output is sampled at
+/// a fixed interval; effector limits saturate.
+///
+/// The Newton iterations' linear systems go through one seam,
+/// `LinearSolverKind`: SUNDIALS' own dense LU, or an Eigen partial-pivoting LU
+/// (the default: several times faster than Debian's SUNDIALS dense solve).
+
+#include <string>
+#include <vector>
+
+#include "colibri/core/aircraft.hpp"
+#include "colibri/solvers/input_signal.hpp"
+
+namespace colibri {
+
+enum class LinearSolverKind { kEigenDense, kSundialsDense };
+
+struct SimulationOptions {
+  double duration = 10.0;         ///< s
+  double output_interval = 0.01;  ///< s
+  double relative_tolerance = 1e-6;
+  /// Absolute tolerance of state i is `absolute_tolerance * scale_i`.
+  double absolute_tolerance = 1e-6;
+  double max_step = 0.0;  ///< s; 0 leaves IDA's default
+  long max_steps_per_output = 50000;
+  LinearSolverKind linear_solver = LinearSolverKind::kEigenDense;
+  std::vector<std::string> outputs;  ///< derived outputs to record (states always are)
+  bool saturate_effectors = true;
+  bool progress = false;  ///< a progress line on stderr
+};
+
+struct SimulationStats {
+  long steps = 0;
+  long residual_evaluations = 0;
+  long jacobian_evaluations = 0;
+  long reinitializations = 0;
+  double wall_seconds = 0.0;
+};
+
+/// Sampled response. Row k of x/u/y is the sample at time[k].
+struct TimeHistory {
+  std::vector<std::string> state_names, input_names, output_names;
+  std::vector<std::string> state_units, input_units, output_units;
+  std::vector<double> time;
+  Eigen::MatrixXd x, xdot, u, y;
+  SimulationStats stats;
+
+  /// Samples of a state, input or recorded output by name.
+  Eigen::VectorXd Series(const std::string& name) const;
+  /// CSV: header line of names, second header line of units.
+  void WriteCsv(const std::string& path) const;
+};
+
+TimeHistory Simulate(const Aircraft& aircraft, const OperatingPoint& initial,
+                     const std::vector<InputSignal>& signals,
+                     const SimulationOptions& options = {});
+
+}  // namespace colibri

@@ -1,0 +1,71 @@
+#pragma once
+/// @file
+/// Trim with Ceres (SPEC §6.1).
+///
+/// A trim problem is a map from unknowns y (any named state, pilot input or
+/// parameter) to residuals ε(y): the rows of F(ẋ_trim, x, u, p) = 0, scaled row
+/// by row, plus named targets. ẋ_trim is zero except for the kinematic states
+/// the flight condition moves — the NED position (the flight velocity) and the
+/// heading (the turn rate); those rows fix ẋ, not x. See docs/trim.md for the
+/// bookkeeping table of what is given, unknown and solved for each condition.
+///
+/// Converged means ‖ε‖∞ below `tolerance`, not merely that Ceres stopped.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "colibri/core/aircraft.hpp"
+
+namespace colibri {
+
+/// Steady flight condition. Speeds are relative to the air mass.
+struct FlightCondition {
+  double airspeed = 0.0;    ///< m/s; 0 is hover (or a vertical climb)
+  double climb_rate = 0.0;  ///< m/s, positive up
+  double sideslip = 0.0;    ///< rad (forward flight only)
+  double turn_rate = 0.0;   ///< rad/s, ψ̇ (positive: turning right)
+  double heading = 0.0;     ///< rad: air-relative course in forward flight, heading in hover
+  double altitude = std::numeric_limits<double>::quiet_NaN();  ///< m; NaN keeps the guess
+};
+
+struct TrimSpec {
+  std::string body = "body";  ///< the rigid body whose states the condition sets
+  FlightCondition condition;
+  std::vector<std::string> free;   ///< extra unknowns (given states, inputs, parameters)
+  std::vector<std::string> fixed;  ///< states or inputs held at their guess
+  std::vector<std::pair<std::string, double>> targets;  ///< state or output = value
+  double tolerance = 1e-8;  ///< on the scaled residual ‖ε‖∞
+  int max_iterations = 100;
+  bool throw_on_failure = true;
+};
+
+struct TrimResult {
+  bool converged = false;
+  double residual_norm = 0.0;  ///< ‖ε‖∞, scaled
+  int iterations = 0;
+  double seconds = 0.0;
+  OperatingPoint op;                      ///< the trimmed point (ẋ = ẋ_trim)
+  std::vector<std::string> unknown_names;
+  Eigen::VectorXd unknowns;
+  std::vector<std::string> equation_names;
+  Eigen::VectorXd residuals;              ///< scaled, per equation
+  std::vector<std::string> active_limits; ///< unknowns at one of their bounds
+  std::string message;                    ///< human-readable summary or failure
+};
+
+/// Solves the trim. Throws SolverError (if `throw_on_failure`) when it does not
+/// converge, naming the largest residuals and the unknowns at their bounds;
+/// throws ConfigError when the problem is not square or names unknown things.
+TrimResult Trim(const Aircraft& aircraft, const TrimSpec& spec,
+                const OperatingPoint* guess = nullptr);
+
+/// The equations and unknowns of a trim problem, without solving it
+/// (the bookkeeping of SPEC §6.1): one line per unknown / equation.
+std::string DescribeTrimProblem(const Aircraft& aircraft, const TrimSpec& spec);
+
+/// Stores the trim values of every SAS's fed-back states as its references
+/// (SPEC §4: y_ref is stored from the trim).
+void StoreSasReferences(const Aircraft& aircraft, OperatingPoint* op);
+
+}  // namespace colibri

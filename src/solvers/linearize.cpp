@@ -1,0 +1,165 @@
+#include "colibri/solvers/linearize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "colibri/blocks/mixer.hpp"
+#include "colibri/blocks/sas.hpp"
+#include "colibri/core/errors.hpp"
+
+namespace colibri {
+
+std::vector<Mode> ComputeModes(const Eigen::MatrixXd& a, const std::vector<std::string>& names,
+                               const Eigen::VectorXd& scales) {
+  std::vector<Mode> modes;
+  if (a.rows() == 0) return modes;
+  Eigen::EigenSolver<Eigen::MatrixXd> es(a, true);
+  if (es.info() != Eigen::Success) throw SolverError("eigenvalue decomposition of A failed");
+  for (int k = 0; k < a.rows(); ++k) {
+    Mode m;
+    m.eigenvalue = es.eigenvalues()[k];
+    m.frequency = std::abs(m.eigenvalue);
+    m.damping = m.frequency > 0.0 ? -m.eigenvalue.real() / m.frequency : 1.0;
+    // Rank the states by |v_i| / scale_i (so that radians and metres compare).
+    Eigen::VectorXd w(a.rows());
+    for (int i = 0; i < a.rows(); ++i) w[i] = std::abs(es.eigenvectors()(i, k)) / scales[i];
+    std::vector<int> order(a.rows());
+    for (int i = 0; i < a.rows(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](int x, int y) { return w[x] > w[y]; });
+    for (int i = 0; i < std::min<int>(3, a.rows()); ++i)
+      if (w[order[i]] >= 0.1 * w[order[0]]) m.dominant_states.push_back(names[order[i]]);
+    modes.push_back(m);
+  }
+  std::stable_sort(modes.begin(), modes.end(), [](const Mode& x, const Mode& y) {
+    if (x.frequency != y.frequency) return x.frequency < y.frequency;
+    return x.eigenvalue.imag() > y.eigenvalue.imag();
+  });
+  return modes;
+}
+
+LinearModel Linearize(const Aircraft& ac, const OperatingPoint& op_in,
+                      const LinearizeOptions& options) {
+  if (!ac.finalized()) throw ConfigError("Linearize: the aircraft is not finalized");
+  OperatingPoint op = op_in;
+  if (options.bare_airframe)
+    for (int b = 0; b < ac.num_blocks(); ++b)
+      if (const auto* sas = dynamic_cast<const Sas*>(&ac.block(b)))
+        op.p[ac.ParamIndex(sas->EngageParam())] = 0.0;
+  const SystemJacobians j = ac.Jacobians(op);
+  const int n = ac.num_states();
+
+  // Effector states promoted to inputs (their defining mixer rows removed).
+  std::vector<char> promoted(n, 0);
+  std::vector<int> eff;
+  if (options.inputs == LinearizeOptions::Inputs::kEffectors) {
+    for (int b = 0; b < ac.num_blocks(); ++b)
+      if (dynamic_cast<const Mixer*>(&ac.block(b)))
+        for (int i = 0; i < ac.block(b).num_states(); ++i) {
+          promoted[ac.state_offset(b) + i] = 1;
+          eff.push_back(ac.state_offset(b) + i);
+        }
+    if (eff.empty()) throw ConfigError("Linearize: effector inputs asked for, but no mixer exists");
+  }
+  std::vector<int> d, z, rows;
+  for (int i = 0; i < n; ++i) {
+    if (promoted[i]) continue;
+    rows.push_back(i);
+    (ac.is_differential(i) ? d : z).push_back(i);
+  }
+  const int nd = static_cast<int>(d.size()), nz = static_cast<int>(z.size());
+  const int nr = static_cast<int>(rows.size());
+  const int m = options.inputs == LinearizeOptions::Inputs::kPilot ? ac.num_inputs()
+                                                                   : static_cast<int>(eff.size());
+  Eigen::MatrixXd mm(nr, nd + nz), fx(nr, nd), fu(nr, m);
+  for (int r = 0; r < nr; ++r) {
+    for (int c = 0; c < nd; ++c) mm(r, c) = j.dxdot(rows[r], d[c]);
+    for (int c = 0; c < nz; ++c) mm(r, nd + c) = j.dx(rows[r], z[c]);
+    for (int c = 0; c < nd; ++c) fx(r, c) = j.dx(rows[r], d[c]);
+    for (int c = 0; c < m; ++c)
+      fu(r, c) = options.inputs == LinearizeOptions::Inputs::kPilot ? j.du(rows[r], c)
+                                                                    : j.dx(rows[r], eff[c]);
+  }
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(mm);
+  lu.setThreshold(1e-12);
+  if (!lu.isInvertible()) {
+    const Eigen::MatrixXd ker = lu.kernel();
+    std::ostringstream os;
+    os << "Linearize: the system is not index 1: [dF/dxdot_d | dF/dz] is singular (rank "
+       << lu.rank() << " of " << nr << "). Unknowns in its null space:";
+    for (int c = 0; c < nd + nz; ++c)
+      if (std::abs(ker(c, 0)) > 1e-6 * ker.col(0).cwiseAbs().maxCoeff())
+        os << ' ' << (c < nd ? "d/dt " + ac.state(d[c]).name : ac.state(z[c - nd]).name);
+    throw SolverError(os.str());
+  }
+  const Eigen::MatrixXd nx = -lu.solve(fx);
+  const Eigen::MatrixXd nu = -lu.solve(fu);
+
+  LinearModel lm;
+  lm.op = op;
+  lm.A = nx.topRows(nd);
+  lm.B = nu.topRows(nd);
+  const Eigen::MatrixXd zx = nx.bottomRows(nz), zu = nu.bottomRows(nz);
+  Eigen::VectorXd scales(nd);
+  for (int c = 0; c < nd; ++c) {
+    lm.states.push_back(ac.state(d[c]).name);
+    scales[c] = ac.state(d[c]).scale;
+  }
+  if (options.inputs == LinearizeOptions::Inputs::kPilot)
+    for (int c = 0; c < m; ++c) lm.inputs.push_back(ac.input(c).name);
+  else
+    for (int c = 0; c < m; ++c) lm.inputs.push_back(ac.state(eff[c]).name);
+
+  // Outputs.
+  const int ny = static_cast<int>(options.outputs.size());
+  lm.C = Eigen::MatrixXd::Zero(ny, nd);
+  lm.D = Eigen::MatrixXd::Zero(ny, m);
+  SystemJacobians h;
+  bool have_h = false;
+  auto pos = [](const std::vector<int>& v, int i) {
+    auto it = std::find(v.begin(), v.end(), i);
+    return it == v.end() ? -1 : static_cast<int>(it - v.begin());
+  };
+  for (int k = 0; k < ny; ++k) {
+    const std::string& name = options.outputs[k];
+    lm.outputs.push_back(name);
+    const int s = ac.FindState(name);
+    if (s >= 0) {
+      if (int c = pos(d, s); c >= 0) {
+        lm.C(k, c) = 1.0;
+      } else if (int c2 = pos(z, s); c2 >= 0) {
+        lm.C.row(k) = zx.row(c2);
+        lm.D.row(k) = zu.row(c2);
+      } else {
+        lm.D(k, pos(eff, s)) = 1.0;
+      }
+      continue;
+    }
+    const int o = ac.OutputIndex(name);
+    if (!have_h) {
+      Workspace ws = ac.MakeWorkspace();
+      ac.OutputJacobians(ac.Context(op.t), op.xdot.data(), op.x.data(), op.u.data(), op.p.data(),
+                         &h, ws);
+      have_h = true;
+    }
+    for (int c = 0; c < nd; ++c) {
+      lm.C.row(k) += h.dxdot(o, d[c]) * lm.A.row(c);
+      lm.D.row(k) += h.dxdot(o, d[c]) * lm.B.row(c);
+      lm.C(k, c) += h.dx(o, d[c]);
+    }
+    for (int c = 0; c < nz; ++c) {
+      lm.C.row(k) += h.dx(o, z[c]) * zx.row(c);
+      lm.D.row(k) += h.dx(o, z[c]) * zu.row(c);
+    }
+    for (int c = 0; c < m; ++c)
+      lm.D(k, c) += options.inputs == LinearizeOptions::Inputs::kPilot ? h.du(o, c)
+                                                                       : h.dx(o, eff[c]);
+  }
+  lm.modes = ComputeModes(lm.A, lm.states, scales);
+  return lm;
+}
+
+}  // namespace colibri

@@ -1,0 +1,397 @@
+#include "colibri/solvers/trim.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <ceres/ceres.h>
+
+#include "colibri/blocks/sas.hpp"
+#include "colibri/core/errors.hpp"
+
+namespace colibri {
+namespace {
+
+enum class Kind { kState, kInput, kParam };
+struct Unknown {
+  Kind kind;
+  int index;
+  std::string name;
+  double lower, upper;
+};
+struct Target {
+  bool is_state;
+  int index;
+  std::string name;
+  double value;
+  double scale;
+};
+
+struct Problem {
+  const Aircraft* ac;
+  OperatingPoint base;  // given values (and ẋ_trim)
+  std::vector<Unknown> unknowns;
+  std::vector<int> rows;  // equation rows of F
+  std::vector<Target> targets;
+  bool any_output_target = false;
+
+  int num_equations() const { return static_cast<int>(rows.size() + targets.size()); }
+  int num_unknowns() const { return static_cast<int>(unknowns.size()); }
+
+  void Apply(const double* y, OperatingPoint* op) const {
+    for (int k = 0; k < num_unknowns(); ++k) {
+      const Unknown& u = unknowns[k];
+      switch (u.kind) {
+        case Kind::kState: op->x[u.index] = y[k]; break;
+        case Kind::kInput: op->u[u.index] = y[k]; break;
+        case Kind::kParam: op->p[u.index] = y[k]; break;
+      }
+    }
+  }
+  std::vector<std::string> EquationNames() const {
+    std::vector<std::string> n;
+    for (int r : rows) n.push_back("F(" + ac->state(r).name + ")");
+    for (const auto& t : targets) n.push_back("target " + t.name);
+    return n;
+  }
+};
+
+// Evaluates scaled residuals and, optionally, their Jacobian (row-major).
+class TrimCost final : public ceres::CostFunction {
+ public:
+  explicit TrimCost(const Problem& p) : p_(p), ws_(p.ac->MakeWorkspace()), op_(p.base) {
+    set_num_residuals(p.num_equations());
+    mutable_parameter_block_sizes()->push_back(p.num_unknowns());
+    f_.resize(p.ac->num_states());
+    y_.resize(p.ac->num_outputs());
+  }
+
+  bool Eval(const double* y, double* res, double* jac) const {
+    const Aircraft& ac = *p_.ac;
+    p_.Apply(y, &op_);
+    const EvalContext ctx = ac.Context(op_.t);
+    try {
+      ac.Residual(ctx, op_.xdot.data(), op_.x.data(), op_.u.data(), op_.p.data(), f_.data(), ws_);
+      if (p_.any_output_target)
+        ac.Outputs(ctx, op_.xdot.data(), op_.x.data(), op_.u.data(), op_.p.data(), y_.data(), ws_);
+      if (jac) {
+        ac.Jacobians(ctx, op_.xdot.data(), op_.x.data(), op_.u.data(), op_.p.data(), &j_, ws_);
+        if (p_.any_output_target)
+          ac.OutputJacobians(ctx, op_.xdot.data(), op_.x.data(), op_.u.data(), op_.p.data(),
+                             &h_, ws_);
+      }
+    } catch (const ModelError&) {
+      return false;  // infeasible trial point: Ceres shrinks the step
+    }
+    const int nr = static_cast<int>(p_.rows.size());
+    const int nu = p_.num_unknowns();
+    for (int i = 0; i < nr; ++i) {
+      const int row = p_.rows[i];
+      const double s = 1.0 / ac.state(row).residual_scale;
+      res[i] = f_[row] * s;
+      if (jac)
+        for (int k = 0; k < nu; ++k) jac[i * nu + k] = s * Column(j_, row, p_.unknowns[k]);
+    }
+    for (size_t t = 0; t < p_.targets.size(); ++t) {
+      const Target& tg = p_.targets[t];
+      const int i = nr + static_cast<int>(t);
+      const double val = tg.is_state ? op_.x[tg.index] : y_[tg.index];
+      res[i] = (val - tg.value) / tg.scale;
+      if (jac)
+        for (int k = 0; k < nu; ++k) {
+          const Unknown& u = p_.unknowns[k];
+          double d;
+          if (tg.is_state)
+            d = (u.kind == Kind::kState && u.index == tg.index) ? 1.0 : 0.0;
+          else
+            d = Column(h_, tg.index, u);
+          jac[i * nu + k] = d / tg.scale;
+        }
+    }
+    return true;
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    return Eval(parameters[0], residuals, jacobians ? jacobians[0] : nullptr);
+  }
+
+ private:
+  static double Column(const SystemJacobians& j, int row, const Unknown& u) {
+    switch (u.kind) {
+      case Kind::kState: return j.dx(row, u.index);
+      case Kind::kInput: return j.du(row, u.index);
+      case Kind::kParam: return j.dp(row, u.index);
+    }
+    return 0.0;
+  }
+  const Problem& p_;
+  mutable Workspace ws_;
+  mutable OperatingPoint op_;
+  mutable Eigen::VectorXd f_, y_;
+  mutable SystemJacobians j_, h_;
+};
+
+bool Contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+Problem Setup(const Aircraft& ac, const TrimSpec& spec, const OperatingPoint* guess) {
+  if (!ac.finalized()) throw ConfigError("Trim: the aircraft is not finalized");
+  Problem p;
+  p.ac = &ac;
+  p.base = guess ? *guess : ac.DefaultOperatingPoint();
+  if (p.base.x.size() != ac.num_states() || p.base.u.size() != ac.num_inputs() ||
+      p.base.p.size() != ac.num_params())
+    throw ConfigError("Trim: the initial guess does not match the aircraft's sizes");
+  p.base.xdot = Eigen::VectorXd::Zero(ac.num_states());
+  const FlightCondition& fc = spec.condition;
+  for (double v : {fc.airspeed, fc.climb_rate, fc.sideslip, fc.turn_rate, fc.heading})
+    if (!std::isfinite(v)) throw ConfigError("Trim: the flight condition has a non-finite value");
+  if (fc.airspeed < 0.0) throw ConfigError("Trim: airspeed must be >= 0 m/s");
+
+  // The body whose kinematic states the flight condition sets (absent or
+  // clamped: nothing to set).
+  const std::string& b = spec.body;
+  const int iu = ac.FindState(b + ".u");
+  const bool free_body = iu >= 0 && ac.is_differential(iu);
+  std::vector<int> given;  // states held at their given values
+  bool sideslip_target = false;
+  if (free_body) {
+    const int ipsi = ac.StateIndex(b + ".psi"), ix = ac.StateIndex(b + ".x"),
+              iy = ac.StateIndex(b + ".y"), iz = ac.StateIndex(b + ".z");
+    Eigen::Vector3d v_air;
+    if (fc.airspeed > 0.0) {
+      if (std::abs(fc.climb_rate) > fc.airspeed)
+        throw ConfigError("Trim: climb rate " + std::to_string(fc.climb_rate) +
+                          " m/s exceeds the airspeed " + std::to_string(fc.airspeed) + " m/s");
+      const double gamma = std::asin(fc.climb_rate / fc.airspeed);
+      v_air = fc.airspeed * Eigen::Vector3d(std::cos(gamma) * std::cos(fc.heading),
+                                            std::cos(gamma) * std::sin(fc.heading),
+                                            -std::sin(gamma));
+      sideslip_target = true;
+    } else {
+      if (fc.sideslip != 0.0) throw ConfigError("Trim: sideslip needs an airspeed > 0");
+      v_air = Eigen::Vector3d(0.0, 0.0, -fc.climb_rate);
+    }
+    const Eigen::Vector3d v_ground = v_air + ac.environment().Wind(p.base.t);
+    p.base.xdot[ix] = v_ground[0];
+    p.base.xdot[iy] = v_ground[1];
+    p.base.xdot[iz] = v_ground[2];
+    p.base.xdot[ipsi] = fc.turn_rate;
+    if (!guess) p.base.x[ipsi] = fc.heading - fc.sideslip;
+    if (std::isfinite(fc.altitude)) p.base.x[iz] = ac.environment().datum_altitude - fc.altitude;
+    given = {ix, iy, iz};
+    if (!sideslip_target) given.push_back(ipsi);
+    // A first guess for the body velocity along the flight path.
+    if (!guess) {
+      const Eigen::Vector3d v0 = v_ground;  // attitude guess is level, heading ψ
+      const double c = std::cos(p.base.x[ipsi]), s = std::sin(p.base.x[ipsi]);
+      p.base.x[iu] = c * v0[0] + s * v0[1];
+      p.base.x[iu + 1] = -s * v0[0] + c * v0[1];
+      p.base.x[iu + 2] = v0[2];
+    }
+  } else if (fc.airspeed != 0.0 || fc.climb_rate != 0.0 || fc.turn_rate != 0.0) {
+    throw ConfigError("Trim: a flight condition needs a free rigid body named '" + b +
+                      "' (the body is absent or clamped on a test stand)");
+  }
+  for (const auto& f : spec.fixed) {
+    const int i = ac.FindState(f);
+    if (i >= 0) {
+      given.push_back(i);
+      continue;
+    }
+    if (ac.FindInput(f) < 0)
+      throw ConfigError("Trim: cannot fix '" + f + "': it is neither a state nor an input");
+  }
+  for (const auto& f : spec.free) {
+    const int i = ac.FindState(f);
+    if (i >= 0) given.erase(std::remove(given.begin(), given.end(), i), given.end());
+  }
+  for (int i = 0; i < ac.num_states(); ++i) {
+    if (std::find(given.begin(), given.end(), i) != given.end()) continue;
+    const StateSpec& s = ac.state(i);
+    p.unknowns.push_back({Kind::kState, i, s.name, s.lower, s.upper});
+  }
+  for (int i = 0; i < ac.num_inputs(); ++i) {
+    const std::string& n = ac.input(i).name;
+    if (Contains(spec.fixed, n)) continue;
+    p.unknowns.push_back({Kind::kInput, i, n, -std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity()});
+  }
+  for (const auto& f : spec.free) {
+    if (ac.FindState(f) >= 0 || ac.FindInput(f) >= 0) continue;
+    const int i = ac.FindParam(f);
+    if (i < 0)
+      throw ConfigError("Trim: cannot free '" + f +
+                        "': no state, input or parameter has that name");
+    p.unknowns.push_back({Kind::kParam, i, f, -std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity()});
+  }
+  for (int i = 0; i < ac.num_states(); ++i) p.rows.push_back(i);
+  if (sideslip_target) {
+    p.targets.push_back({false, ac.OutputIndex(b + ".sideslip"), b + ".sideslip", fc.sideslip,
+                         0.01});
+    p.any_output_target = true;
+  }
+  for (const auto& [name, value] : spec.targets) {
+    if (!std::isfinite(value)) throw ConfigError("Trim: target '" + name + "' is not finite");
+    const int i = ac.FindState(name);
+    const double scale = std::max(1.0, std::abs(value)) * 1e-3;
+    if (i >= 0) {
+      p.targets.push_back({true, i, name, value, scale});
+      continue;
+    }
+    const int o = ac.FindOutput(name);
+    if (o < 0)
+      throw ConfigError("Trim: target '" + name + "' is neither a state nor an output");
+    p.targets.push_back({false, o, name, value, scale});
+    p.any_output_target = true;
+  }
+  if (p.num_equations() != p.num_unknowns()) {
+    std::ostringstream os;
+    os << "Trim: the problem is not square: " << p.num_unknowns() << " unknowns but "
+       << p.num_equations() << " equations (" << p.rows.size() << " rows of F + "
+       << p.targets.size() << " targets). ";
+    os << (p.num_unknowns() > p.num_equations()
+               ? "Add targets or fix unknowns (for example an unused input)."
+               : "Free more unknowns (--free) or remove targets.");
+    throw ConfigError(os.str());
+  }
+  return p;
+}
+
+}  // namespace
+
+std::string DescribeTrimProblem(const Aircraft& ac, const TrimSpec& spec) {
+  const Problem p = Setup(ac, spec, nullptr);
+  std::ostringstream os;
+  os << "unknowns (" << p.num_unknowns() << "):";
+  for (const auto& u : p.unknowns) os << ' ' << u.name;
+  os << "\nequations (" << p.num_equations() << "):";
+  for (const auto& e : p.EquationNames()) os << ' ' << e;
+  os << "\ngiven:";
+  for (int i = 0; i < ac.num_states(); ++i) {
+    bool unknown = false;
+    for (const auto& u : p.unknowns) unknown |= (u.kind == Kind::kState && u.index == i);
+    if (!unknown) os << ' ' << ac.state(i).name << '=' << p.base.x[i];
+  }
+  os << "\nxdot_trim:";
+  for (int i = 0; i < ac.num_states(); ++i)
+    if (p.base.xdot[i] != 0.0) os << ' ' << ac.state(i).name << '=' << p.base.xdot[i];
+  os << '\n';
+  return os.str();
+}
+
+void StoreSasReferences(const Aircraft& ac, OperatingPoint* op) {
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    const auto* sas = dynamic_cast<const Sas*>(&ac.block(b));
+    if (!sas) continue;
+    for (const auto& y : sas->config().feedback) {
+      const int i = ac.FindState(y);
+      if (i >= 0) op->p[ac.ParamIndex(sas->ReferenceParam(y))] = op->x[i];
+    }
+  }
+}
+
+TrimResult Trim(const Aircraft& ac, const TrimSpec& spec, const OperatingPoint* guess) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Problem p = Setup(ac, spec, guess);
+  // The trim is solved with every SAS term zero (SPEC §4): disengage each SAS
+  // while solving, then store its references from the solution and restore the
+  // engagement, so that the feedback term is zero at the trim point.
+  std::vector<std::pair<int, double>> engage;
+  for (int b = 0; b < ac.num_blocks(); ++b)
+    if (const auto* sas = dynamic_cast<const Sas*>(&ac.block(b))) {
+      const int i = ac.ParamIndex(sas->EngageParam());
+      engage.emplace_back(i, p.base.p[i]);
+      p.base.p[i] = 0.0;
+    }
+  std::vector<double> y(p.num_unknowns());
+  for (int k = 0; k < p.num_unknowns(); ++k) {
+    const Unknown& u = p.unknowns[k];
+    double v = u.kind == Kind::kState ? p.base.x[u.index]
+                                      : (u.kind == Kind::kInput ? p.base.u[u.index]
+                                                                : p.base.p[u.index]);
+    y[k] = std::min(std::max(v, u.lower), u.upper);
+  }
+  ceres::Problem problem;
+  auto* cost = new TrimCost(p);
+  problem.AddResidualBlock(cost, nullptr, y.data());
+  for (int k = 0; k < p.num_unknowns(); ++k) {
+    if (std::isfinite(p.unknowns[k].lower))
+      problem.SetParameterLowerBound(y.data(), k, p.unknowns[k].lower);
+    if (std::isfinite(p.unknowns[k].upper))
+      problem.SetParameterUpperBound(y.data(), k, p.unknowns[k].upper);
+  }
+  ceres::Solver::Options opt;
+  opt.linear_solver_type = ceres::DENSE_QR;
+  opt.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  opt.initial_trust_region_radius = 1e6;
+  opt.max_num_iterations = spec.max_iterations;
+  opt.function_tolerance = 1e-20;
+  opt.gradient_tolerance = 1e-20;
+  opt.parameter_tolerance = 1e-16;
+  opt.logging_type = ceres::SILENT;
+  opt.minimizer_progress_to_stdout = false;
+  opt.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(opt, &problem, &summary);
+
+  TrimResult res;
+  res.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  res.unknowns = Eigen::Map<Eigen::VectorXd>(y.data(), p.num_unknowns());
+  for (const auto& u : p.unknowns) res.unknown_names.push_back(u.name);
+  res.equation_names = p.EquationNames();
+  res.op = p.base;
+  p.Apply(y.data(), &res.op);
+  res.residuals.resize(p.num_equations());
+  const bool ok = cost->Eval(y.data(), res.residuals.data(), nullptr);
+  StoreSasReferences(ac, &res.op);
+  for (const auto& [i, v] : engage) res.op.p[i] = v;
+  res.residual_norm = ok ? res.residuals.lpNorm<Eigen::Infinity>()
+                         : std::numeric_limits<double>::infinity();
+  res.converged = ok && res.residual_norm < spec.tolerance;
+  for (int k = 0; k < p.num_unknowns(); ++k) {
+    const Unknown& u = p.unknowns[k];
+    auto at = [&](double bound) {
+      return std::isfinite(bound) && std::abs(y[k] - bound) <= 1e-9 * std::max(1.0, std::abs(bound));
+    };
+    if (at(u.lower)) res.active_limits.push_back(u.name + " at lower limit " + std::to_string(u.lower));
+    if (at(u.upper)) res.active_limits.push_back(u.name + " at upper limit " + std::to_string(u.upper));
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::ostringstream os;
+  if (res.converged) {
+    os << "trim converged: |eps|inf = " << res.residual_norm << " after " << res.iterations
+       << " iterations";
+    if (!res.active_limits.empty()) {
+      os << "; limits active:";
+      for (const auto& a : res.active_limits) os << ' ' << a;
+    }
+  } else {
+    os << "trim did not converge: |eps|inf = " << res.residual_norm << " > tolerance "
+       << spec.tolerance << " after " << res.iterations << " iterations (Ceres: "
+       << summary.message << ")";
+    if (!ok) os << "; the model could not be evaluated at the last point";
+    std::vector<int> order(p.num_equations());
+    for (int i = 0; i < p.num_equations(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](int a, int c) {
+      return std::abs(res.residuals[a]) > std::abs(res.residuals[c]);
+    });
+    os << ". Largest scaled residuals:";
+    for (int i = 0; i < std::min(5, p.num_equations()); ++i)
+      os << ' ' << res.equation_names[order[i]] << '=' << res.residuals[order[i]];
+    if (!res.active_limits.empty()) {
+      os << ". Unknowns at their limits (no trim exists within the limits):";
+      for (const auto& a : res.active_limits) os << ' ' << a << ';';
+    }
+  }
+  res.message = os.str();
+  if (!res.converged && spec.throw_on_failure) throw SolverError(res.message);
+  return res;
+}
+
+}  // namespace colibri
