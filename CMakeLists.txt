@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(BUILD_SHARED_LIBS "Build colibri as a shared library" ON)
 option(COLIBRI_BUILD_TESTS "Build the unit and verification tests" ON)
 option(COLIBRI_BUILD_EXAMPLES "Build the example programs" ON)
 option(COLIBRI_BUILD_BENCHMARKS "Build the benchmark programs" ON)

@@ -1,0 +1,5 @@
+# Benchmarks (not timed tests): run build/benchmarks/colibri_benchmarks.
+find_package(benchmark REQUIRED)
+add_executable(colibri_benchmarks core_benchmarks.cpp)
+target_include_directories(colibri_benchmarks PRIVATE "${PROJECT_SOURCE_DIR}/examples/host_app")
+target_link_libraries(colibri_benchmarks PRIVATE colibri::colibri colibri_warnings benchmark::benchmark)

@@ -11,6 +11,7 @@ add_library(colibri
   solvers/input_signal.cpp
   solvers/simulate.cpp
   solvers/eigen_linear_solver.cpp
+  io/results.cpp
 )
 add_library(colibri::colibri ALIAS colibri)
 set_target_properties(colibri PROPERTIES VERSION ${PROJECT_VERSION}
@@ -24,3 +25,22 @@ target_link_libraries(colibri
   PRIVATE colibri_warnings
           SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+
+# ---- installation ------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS colibri EXPORT colibriTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/colibri DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT colibriTargets NAMESPACE colibri::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colibri)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/colibriConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/colibriConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colibri)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/colibriConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/colibriConfig.cmake
+              ${PROJECT_BINARY_DIR}/colibriConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colibri)

@@ -4,9 +4,17 @@
 // linearizes about the hover trim (bare airframe and with the SAS), and prints
 // the results: rotor speeds, attitudes, the response at a few instants and the
 // eigenvalues of both linear models.
+//
+// With `--out DIR` it also writes the result files there: trim_hover.json,
+// trim_forward.json, time_history.csv (the doublet response, sampled at
+// 100 Hz), linear_model.json (SAS on) and linear_model_bare.json;
+// scripts/plot_results.py turns them into PNG figures.
 
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <filesystem>
+#include <string>
 
 #include "colibri/colibri.hpp"
 #include "quadrotor.hpp"
@@ -40,8 +48,18 @@ void PrintModes(const char* title, const colibri::LinearModel& lm) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  std::string out;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: host_app [--out DIR]\n");
+      return 2;
+    }
+  }
   try {
+    if (!out.empty()) std::filesystem::create_directories(out);
     auto ac = quadrotor::Build();
 
     colibri::TrimSpec hover;
@@ -55,13 +73,14 @@ int main() {
 
     colibri::SimulationOptions so;
     so.duration = 4.0;
-    so.output_interval = 0.5;
+    so.output_interval = out.empty() ? 0.5 : 0.01;
+    so.outputs = {"rotor1.power", "rotor3.power", "body.airspeed", "body.climb_rate"};
     const colibri::InputSignal doublet = colibri::InputSignal::Parse("lon:doublet:0.05:1:0.5");
     const colibri::TimeHistory th = colibri::Simulate(*ac, h.op, {doublet}, so);
     std::printf("longitudinal doublet from hover (SAS on):\n");
     const Eigen::VectorXd theta = th.Series("body.theta"), q = th.Series("body.q"),
                           u = th.Series("body.u");
-    for (size_t k = 0; k < th.time.size(); ++k)
+    for (size_t k = 0; k < th.time.size(); k += out.empty() ? 1 : 50)
       std::printf("  t = %4.1f s  theta = %+9.5f rad  q = %+9.5f rad/s  u = %+9.5f m/s\n",
                   th.time[k], theta[static_cast<long>(k)], q[static_cast<long>(k)],
                   u[static_cast<long>(k)]);
@@ -71,8 +90,22 @@ int main() {
 
     colibri::LinearizeOptions bare;
     bare.bare_airframe = true;
-    PrintModes("hover linear model, bare airframe", colibri::Linearize(*ac, h.op, bare));
-    PrintModes("hover linear model, SAS on", colibri::Linearize(*ac, h.op));
+    bare.outputs = {"body.climb_rate", "rotor1.thrust"};
+    colibri::LinearizeOptions sas = bare;
+    sas.bare_airframe = false;
+    const colibri::LinearModel lm_bare = colibri::Linearize(*ac, h.op, bare);
+    const colibri::LinearModel lm_sas = colibri::Linearize(*ac, h.op, sas);
+    PrintModes("hover linear model, bare airframe", lm_bare);
+    PrintModes("hover linear model, SAS on", lm_sas);
+    if (!out.empty()) {
+      const std::filesystem::path dir(out);
+      colibri::WriteTrimJson(*ac, h, (dir / "trim_hover.json").string());
+      colibri::WriteTrimJson(*ac, f, (dir / "trim_forward.json").string());
+      th.WriteCsv((dir / "time_history.csv").string());
+      colibri::WriteLinearModelJson(*ac, lm_sas, (dir / "linear_model.json").string());
+      colibri::WriteLinearModelJson(*ac, lm_bare, (dir / "linear_model_bare.json").string());
+      std::printf("results written to %s\n", out.c_str());
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "host_app: %s\n", e.what());

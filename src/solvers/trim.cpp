@@ -35,6 +35,7 @@ struct Problem {
   std::vector<int> rows;  // equation rows of F
   std::vector<Target> targets;
   bool any_output_target = false;
+  int climb_row = -1;  // body.z row dropped when the climb rate is free
 
   int num_equations() const { return static_cast<int>(rows.size() + targets.size()); }
   int num_unknowns() const { return static_cast<int>(unknowns.size()); }
@@ -229,7 +230,15 @@ Problem Setup(const Aircraft& ac, const TrimSpec& spec, const OperatingPoint* gu
     p.unknowns.push_back({Kind::kParam, i, f, -std::numeric_limits<double>::infinity(),
                           std::numeric_limits<double>::infinity()});
   }
-  for (int i = 0; i < ac.num_states(); ++i) p.rows.push_back(i);
+  int dropped_row = -1;
+  if (spec.free_climb_rate) {
+    if (!free_body)
+      throw ConfigError("Trim: free_climb_rate needs a free rigid body named '" + b + "'");
+    dropped_row = ac.StateIndex(b + ".z");
+  }
+  p.climb_row = dropped_row;
+  for (int i = 0; i < ac.num_states(); ++i)
+    if (i != dropped_row) p.rows.push_back(i);
   if (sideslip_target) {
     p.targets.push_back({false, ac.OutputIndex(b + ".sideslip"), b + ".sideslip", fc.sideslip,
                          0.01});
@@ -346,6 +355,14 @@ TrimResult Trim(const Aircraft& ac, const TrimSpec& spec, const OperatingPoint* 
   res.equation_names = p.EquationNames();
   res.op = p.base;
   p.Apply(y.data(), &res.op);
+  if (p.climb_row >= 0) {
+    // The climb rate follows from the solution: ż_d = (R_EB V)_z.
+    const int iu = ac.StateIndex(spec.body + ".u");
+    const double ph = res.op.x[iu + 6], th = res.op.x[iu + 7];
+    res.op.xdot[p.climb_row] = -std::sin(th) * res.op.x[iu] +
+                               std::sin(ph) * std::cos(th) * res.op.x[iu + 1] +
+                               std::cos(ph) * std::cos(th) * res.op.x[iu + 2];
+  }
   res.residuals.resize(p.num_equations());
   const bool ok = cost->Eval(y.data(), res.residuals.data(), nullptr);
   StoreSasReferences(ac, &res.op);

@@ -35,6 +35,10 @@ struct TrimSpec {
   std::vector<std::string> free;   ///< extra unknowns (given states, inputs, parameters)
   std::vector<std::string> fixed;  ///< states or inputs held at their guess
   std::vector<std::pair<std::string, double>> targets;  ///< state or output = value
+  /// Leave the climb rate free: the vertical-position row is dropped and the
+  /// climb rate follows from the solution (for example, trim with a collective
+  /// input fixed and find the steady climb it gives).
+  bool free_climb_rate = false;
   double tolerance = 1e-8;  ///< on the scaled residual ‖ε‖∞
   int max_iterations = 100;
   bool throw_on_failure = true;

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds everything with warnings as errors, and runs
+# the whole test suite under CTest. With --sanitize, the same in a separate
+# build folder with AddressSanitizer and UndefinedBehaviorSanitizer.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$here/build"
+extra=()
+if [ "${1:-}" = "--sanitize" ]; then
+  build="$here/build-sanitize"
+  extra=(-DCOLIBRI_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOLIBRI_BUILD_BENCHMARKS=OFF)
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+fi
+"$here/scripts/install_dependencies.sh"
+cmake -S "$here" -B "$build" -DCOLIBRI_WARNINGS_AS_ERRORS=ON "${extra[@]}" >/dev/null
+cmake --build "$build" -j"$(nproc)"
+cd "$build"
+ctest --output-on-failure -j"$(nproc)"

@@ -1,0 +1,624 @@
+// Verification of Linearize() (SPEC §6.3): a closed-form stability derivative,
+// agreement with an independent finite-difference linearization, the exact
+// algebra that links the bare-airframe, SAS and effector models, the output
+// rows, the modal summary and the index-1 check.
+//
+// The aircraft is the example quadrotor (examples/host_app/quadrotor.hpp):
+// four rigid fixed-pitch propellers whose speeds are algebraic effector states
+// of a mixer, so the differential states are the twelve rigid-body states and
+// everything else (inflow, rotor loads, rotor speeds, SAS signals) is
+// algebraic.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "colibri/colibri.hpp"
+#include "quadrotor.hpp"
+#include "support/matchers.hpp"
+
+namespace {
+
+using colibri::Aircraft;
+using colibri::LinearizeOptions;
+using colibri::LinearModel;
+using colibri::OperatingPoint;
+
+// ---------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------
+
+// Trim of the quadrotor in level flight at `airspeed` (0: hover). The trim
+// tolerance is tightened from the default 1e-8 to 1e-12 (scaled residual) so
+// that the operating point is an equilibrium to far better than any tolerance
+// used below; the Ceres solve reaches ~1e-16 in practice.
+OperatingPoint TrimLevel(const Aircraft& ac, double airspeed,
+                         const OperatingPoint* guess = nullptr) {
+  colibri::TrimSpec spec;
+  spec.condition.airspeed = airspeed;
+  spec.tolerance = 1e-12;
+  return colibri::Trim(ac, spec, guess).op;
+}
+
+int Index(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  EXPECT_NE(it, names.end()) << "no entry named " << name;
+  return static_cast<int>(it - names.begin());
+}
+
+// ∂F/∂ẋ, ∂F/∂x, ∂F/∂u by central differences of Aircraft::Residual — an
+// implementation independent of the Jet Jacobians that Linearize() uses.
+struct FdJacobians {
+  Eigen::MatrixXd dxdot, dx, du;
+};
+
+// Relative step of the central differences. The truncation error is
+// (h²/6) f''' and the rounding error ~ε|F|/h; h = 1e-5 of each variable's
+// typical size (ε^(1/3) ≈ 6e-6 is the optimum) makes both ~1e-10 relative.
+constexpr double kFdStep = 1e-5;
+
+FdJacobians CentralDifferences(const Aircraft& ac, const OperatingPoint& op) {
+  const int n = ac.num_states(), m = ac.num_inputs();
+  FdJacobians j;
+  j.dxdot = Eigen::MatrixXd::Zero(n, n);
+  j.dx = Eigen::MatrixXd::Zero(n, n);
+  j.du = Eigen::MatrixXd::Zero(n, m);
+  auto column = [&](Eigen::VectorXd OperatingPoint::*field, int i, double size) {
+    OperatingPoint plus = op, minus = op;
+    const double h = kFdStep * std::max(std::abs((op.*field)[i]), size);
+    (plus.*field)[i] += h;
+    (minus.*field)[i] -= h;
+    // Divide by the step actually taken (the representable difference).
+    const double dh = (plus.*field)[i] - (minus.*field)[i];
+    return Eigen::VectorXd((ac.Residual(plus) - ac.Residual(minus)) / dh);
+  };
+  for (int i = 0; i < n; ++i) {
+    j.dx.col(i) = column(&OperatingPoint::x, i, ac.state(i).scale);
+    // ∂F/∂ẋ of an algebraic state is zero by definition (it has no ẋ).
+    if (ac.is_differential(i)) j.dxdot.col(i) = column(&OperatingPoint::xdot, i, ac.state(i).scale);
+  }
+  for (int c = 0; c < m; ++c) j.du.col(c) = column(&OperatingPoint::u, c, 1.0);
+  return j;
+}
+
+// The index-1 elimination written out independently of linearize.cpp:
+// M = [E_d | F_z] is solved for [δẋ_d; δz] = −M⁻¹(F_xd δx_d + F_u δu); A and B
+// are the δẋ_d rows.
+struct StateSpace {
+  Eigen::MatrixXd a, b;
+  std::vector<std::string> states;
+};
+
+StateSpace Eliminate(const Aircraft& ac, const FdJacobians& j) {
+  const int n = ac.num_states();
+  std::vector<int> d, z;
+  for (int i = 0; i < n; ++i) (ac.is_differential(i) ? d : z).push_back(i);
+  const int nd = static_cast<int>(d.size()), nz = static_cast<int>(z.size());
+  Eigen::MatrixXd mm(n, n), fxd(n, nd);
+  for (int c = 0; c < nd; ++c) {
+    mm.col(c) = j.dxdot.col(d[c]);
+    fxd.col(c) = j.dx.col(d[c]);
+  }
+  for (int c = 0; c < nz; ++c) mm.col(nd + c) = j.dx.col(z[c]);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(mm);
+  EXPECT_TRUE(lu.isInvertible());
+  StateSpace ss;
+  ss.a = (-lu.solve(fxd)).topRows(nd);
+  ss.b = (-lu.solve(j.du)).topRows(nd);
+  for (int i : d) ss.states.push_back(ac.state(i).name);
+  return ss;
+}
+
+// Eigenvalues whose modulus is below this are the neutral modes of states that
+// nothing depends on (x, y, and ψ in still air): their A columns are exactly
+// zero apart from the kinematic rows, so their eigenvalues are zero in exact
+// arithmetic and O(ε‖A‖) — or O(√(ε‖A‖)) ≈ 1e-7 where ψ feeds ẏ in forward
+// flight and the zero is defective — after the QR algorithm. Every other
+// eigenvalue of the quadrotor is above 5e-4 1/s (the altitude–density mode).
+constexpr double kNeutral = 1e-5;
+
+// Greedy nearest-neighbour matching of two spectra; returns the largest
+// mismatch |λ − μ| / max(1, |λ|) over the non-neutral eigenvalues, and checks
+// that both have the same number of neutral ones.
+double SpectrumMismatch(const Eigen::VectorXcd& ref, const Eigen::VectorXcd& other) {
+  std::vector<std::complex<double>> a, b;
+  int neutral_a = 0, neutral_b = 0;
+  for (int k = 0; k < ref.size(); ++k) {
+    if (std::abs(ref[k]) < kNeutral) ++neutral_a;
+    else a.push_back(ref[k]);
+  }
+  for (int k = 0; k < other.size(); ++k) {
+    if (std::abs(other[k]) < kNeutral) ++neutral_b;
+    else b.push_back(other[k]);
+  }
+  EXPECT_EQ(neutral_a, neutral_b);
+  EXPECT_EQ(a.size(), b.size());
+  double worst = 0.0;
+  std::vector<char> used(b.size(), 0);
+  for (const auto& l : a) {
+    int best = -1;
+    for (size_t k = 0; k < b.size(); ++k)
+      if (!used[k] && (best < 0 || std::abs(b[k] - l) < std::abs(b[best] - l)))
+        best = static_cast<int>(k);
+    if (best < 0) return std::numeric_limits<double>::infinity();
+    used[best] = 1;
+    worst = std::max(worst, std::abs(b[best] - l) / std::max(1.0, std::abs(l)));
+  }
+  return worst;
+}
+
+// Largest entry of |X| after scaling to S⁻¹ X S (states in their typical units,
+// so that entries in m, rad and m/s compare).
+Eigen::MatrixXd Scaled(const Aircraft& ac, const std::vector<std::string>& states,
+                       const Eigen::MatrixXd& a) {
+  Eigen::MatrixXd s = a;
+  for (int i = 0; i < s.rows(); ++i)
+    for (int j = 0; j < s.cols(); ++j)
+      s(i, j) *= ac.state(ac.StateIndex(states[j])).scale / ac.state(ac.StateIndex(states[i])).scale;
+  return s;
+}
+
+// Given x_d and u, solves all of F(ẋ, x, u) = 0 for ẋ_d and the algebraic
+// states z (the consistent completion that the index-1 elimination
+// linearizes), by Newton's method on [ẋ_d; z].
+OperatingPoint Complete(const Aircraft& ac, OperatingPoint op) {
+  const int n = ac.num_states();
+  for (int it = 0; it < 30; ++it) {
+    const Eigen::VectorXd f = ac.Residual(op);
+    const colibri::SystemJacobians j = ac.Jacobians(op);
+    Eigen::MatrixXd mm(n, n);
+    for (int i = 0; i < n; ++i) mm.col(i) = ac.is_differential(i) ? j.dxdot.col(i) : j.dx.col(i);
+    const Eigen::VectorXd step = mm.fullPivLu().solve(f);
+    double rel = 0.0;
+    for (int i = 0; i < n; ++i) {
+      (ac.is_differential(i) ? op.xdot[i] : op.x[i]) -= step[i];
+      rel = std::max(rel, std::abs(step[i]) / ac.state(i).scale);
+    }
+    if (rel < 1e-15) return op;
+  }
+  ADD_FAILURE() << "consistent completion did not converge";
+  return op;
+}
+
+// ---------------------------------------------------------------------------
+// 1. Hover heave damping against momentum + blade-element theory
+// ---------------------------------------------------------------------------
+
+// Derivation (uniform inflow, Padfield §3.2 / Johnson ch. 2–5). For a rotor in
+// axial flow with small-angle blade-element loads, dT = ½ρca(θU_T² − U_P U_T)dr,
+// U_T = Ωr, U_P = λΩR, integrated over x = r/R ∈ [x₀, 1]:
+//     C_T = (σa/2) ∫ (θ x² − λ x) dx  ⇒  ∂C_T/∂λ = −σa(1 − x₀²)/4 ≡ −k.
+// (With x₀ = 0 this is C_T = σa/2 (θ' − λ/2), θ' the thrust-weighted pitch.)
+// Momentum: g = 2 λ_i λ − C_T = 0, λ = λ_c + λ_i, λ_c = −w/(ΩR) (w is down).
+// Implicit differentiation at λ_i = λ (hover):
+//     dλ_i/dλ_c = −(2λ_i + k)/(2λ + 2λ_i + k)  ⇒  dλ/dλ_c = 2λ/(4λ + k),
+//     dC_T/dλ_c = −k dλ/dλ_c = −2kλ/(4λ + k) = −2 a'σ λ/(16 λ + a'σ),
+// a' = a(1 − x₀²). T = ρAΩ²R² C_T, dλ_c/dw = −1/(ΩR), and the body z force of
+// a level rotor is −T, so with N rotors
+//     Z_w = ∂ẇ/∂w = −N ρ A Ω R · 2 a'σλ / (16λ + a'σ) / m.
+// The 8-point Gauss rule integrates the (linear-in-x) loads exactly.
+TEST(LinearizeHeaveDamping, MatchesMomentumBladeElementClosedForm) {
+  quadrotor::Options o;
+  o.small_angle = true;  // the closed form is the small-angle blade-element theory
+  auto ac = quadrotor::Build(o);
+  const OperatingPoint op = TrimLevel(*ac, 0.0);
+  LinearizeOptions bare;
+  bare.bare_airframe = true;
+  const LinearModel lm = colibri::Linearize(*ac, op, bare);
+
+  const auto& rotor = dynamic_cast<const colibri::DiskRotor&>(*ac->FindBlock("rotor1"));
+  const colibri::DiskRotorConfig& c = rotor.config();
+  const double lambda = op.x[ac->StateIndex("rotor1.lambda_i")];
+  const double omega = op.x[ac->StateIndex("rotor1.omega")];
+  const double rho = ac->environment().Density(op.x[ac->StateIndex("body.z")]);
+  const double mass = 1.5;  // quadrotor::Options::mass
+  const double area = M_PI * c.radius * c.radius;
+  const double a_eff = c.lift_slope * (1.0 - c.root_cutout * c.root_cutout);
+  const double sigma = rotor.solidity();
+  const double z_w_rotors = -4.0 * rho * area * omega * c.radius * 2.0 * a_eff * sigma * lambda /
+                            (16.0 * lambda + a_eff * sigma) / mass;
+
+  // Fuselage drag F = −½ρ|V| f V is quadratic, so its derivative vanishes at
+  // V = 0. The model smooths |V| as √(|V|² + 1e-12) (rigid_body_impl.hpp), which
+  // leaves ∂F_z/∂w = −½ρ f_z (s + w²/s), s = √(|V|² + 1e-12) ≈ 1e-6 m/s: ~1e-8
+  // 1/s, i.e. 1e-8 relative — above the tolerance below, so it is added here.
+  const double u = op.x[ac->StateIndex("body.u")], v = op.x[ac->StateIndex("body.v")],
+               w = op.x[ac->StateIndex("body.w")];
+  const double s = std::sqrt(u * u + v * v + w * w + 1e-12);
+  const double z_w_drag = -0.5 * rho * o.drag_area[2] * (s + w * w / s) / mass;
+
+  // The hub is 3 cm above and 0.18 m beside the CG, but a w perturbation (with
+  // p = q = r = 0) gives every hub the same vertical velocity; the thrust
+  // changes produce pitch/roll/yaw moments that cancel between the four
+  // rotors, and with SAS off the rotor speeds (algebraic mixer outputs of the
+  // pilot inputs) do not change with w. So A(w, w) is the closed form above.
+  const int iw = Index(lm.states, "body.w");
+  const double expected = z_w_rotors + z_w_drag;
+  // Tolerance: the model's momentum row uses √(μ² + λ² + 1e-12), which moves
+  // the derivative by 1e-12/(2λ²) ≈ 1e-10 relative (λ ≈ 0.069); the rest is
+  // rounding. 1e-9 relative.
+  EXPECT_NEAR(lm.A(iw, iw), expected, 1e-9 * std::abs(expected))
+      << "rotor part " << z_w_rotors << ", drag part " << z_w_drag;
+  // Sanity of the magnitude: the brief's heave pole is about −0.6 1/s.
+  EXPECT_GT(lm.A(iw, iw), -0.7);
+  EXPECT_LT(lm.A(iw, iw), -0.5);
+}
+
+// ---------------------------------------------------------------------------
+// 2. Agreement with a finite-difference linearization
+// ---------------------------------------------------------------------------
+
+struct FdCase {
+  double airspeed;
+  bool sas;
+};
+
+class LinearizeVsFiniteDifference : public ::testing::TestWithParam<FdCase> {};
+
+TEST_P(LinearizeVsFiniteDifference, EigenvaluesAndMatricesAgree) {
+  const FdCase fc = GetParam();
+  auto ac = quadrotor::Build();
+  const OperatingPoint hover = TrimLevel(*ac, 0.0);
+  OperatingPoint op = fc.airspeed > 0.0 ? TrimLevel(*ac, fc.airspeed, &hover) : hover;
+  LinearizeOptions lo;
+  lo.bare_airframe = !fc.sas;
+  const LinearModel lm = colibri::Linearize(*ac, op, lo);
+  // The FD model disengages the SAS the same way (its engagement parameter).
+  if (!fc.sas) op.p[ac->ParamIndex("sas.engage")] = 0.0;
+  const StateSpace fd = Eliminate(*ac, CentralDifferences(*ac, op));
+  ASSERT_EQ(fd.states, lm.states);
+
+  // Matrices, compared in scaled units S⁻¹AS (S = state scales). The FD
+  // Jacobians are accurate to ~1e-10 relative (kFdStep); the elimination
+  // multiplies that by the conditioning of M. Observed differences are
+  // ~1e-9 of the largest scaled entry; 1e-7 leaves two decades.
+  const Eigen::MatrixXd as = Scaled(*ac, lm.states, lm.A);
+  const Eigen::MatrixXd dif = Scaled(*ac, lm.states, fd.a - lm.A);
+  const double a_max = as.cwiseAbs().maxCoeff();
+  EXPECT_LT(dif.cwiseAbs().maxCoeff(), 1e-7 * a_max) << "largest scaled A entry " << a_max;
+  // B columns are per unit pilot input; the rows are scaled like A's.
+  Eigen::MatrixXd bs = lm.B, bdif = fd.b - lm.B;
+  for (int i = 0; i < bs.rows(); ++i) {
+    const double si = ac->state(ac->StateIndex(lm.states[i])).scale;
+    bs.row(i) /= si;
+    bdif.row(i) /= si;
+  }
+  EXPECT_LT(bdif.cwiseAbs().maxCoeff(), 1e-7 * bs.cwiseAbs().maxCoeff());
+
+  // Eigenvalues: a perturbation δA moves a simple eigenvalue by ≤ κ‖δA‖; with
+  // ‖δA‖ ~ 1e-9‖A‖ and the modest eigenvector conditioning of this model the
+  // shifts are ~1e-8. 1e-6 relative (absolute below |λ| = 1 1/s).
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(lm.A, false).eigenvalues();
+  const Eigen::VectorXcd ev_fd = Eigen::EigenSolver<Eigen::MatrixXd>(fd.a, false).eigenvalues();
+  EXPECT_LT(SpectrumMismatch(ev, ev_fd), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(QuadrotorPoints, LinearizeVsFiniteDifference,
+                         ::testing::Values(FdCase{0.0, false}, FdCase{0.0, true},
+                                           FdCase{5.0, false}, FdCase{5.0, true}),
+                         [](const ::testing::TestParamInfo<FdCase>& info) {
+                           return std::string(info.param.airspeed > 0 ? "Forward5" : "Hover") +
+                                  (info.param.sas ? "Sas" : "Bare");
+                         });
+
+// ---------------------------------------------------------------------------
+// 3. Structure: SAS, effector inputs, output rows
+// ---------------------------------------------------------------------------
+
+// The SAS is linear and algebraic, δ = δ_pilot − K_sas (y − y_ref) with
+// y = S x_d, and the mixer sees δ. So the engaged model is the bare one with
+// the feedback closed: A_sas = A_bare − B_bare K_sas S, B_sas = B_bare.
+TEST(LinearizeStructure, SasClosesTheLoopExactly) {
+  auto ac = quadrotor::Build();
+  const OperatingPoint hover = TrimLevel(*ac, 0.0);
+  for (double airspeed : {0.0, 5.0}) {
+    SCOPED_TRACE("airspeed " + std::to_string(airspeed));
+    const OperatingPoint op = airspeed > 0.0 ? TrimLevel(*ac, airspeed, &hover) : hover;
+    LinearizeOptions bare_opt;
+    bare_opt.bare_airframe = true;
+    const LinearModel bare = colibri::Linearize(*ac, op, bare_opt);
+    const LinearModel sas = colibri::Linearize(*ac, op);
+    ASSERT_EQ(bare.states, sas.states);
+    ASSERT_EQ(bare.inputs, sas.inputs);
+
+    const auto& blk = dynamic_cast<const colibri::Sas&>(*ac->FindBlock("sas"));
+    const colibri::SasConfig& cfg = blk.config();
+    Eigen::MatrixXd s = Eigen::MatrixXd::Zero(static_cast<long>(cfg.feedback.size()),
+                                              static_cast<long>(bare.states.size()));
+    for (size_t j = 0; j < cfg.feedback.size(); ++j)
+      s(static_cast<long>(j), Index(bare.states, cfg.feedback[j])) = 1.0;
+    Eigen::MatrixXd b_cols(bare.B.rows(), static_cast<long>(cfg.inputs.size()));
+    for (size_t i = 0; i < cfg.inputs.size(); ++i)
+      b_cols.col(static_cast<long>(i)) = bare.B.col(Index(bare.inputs, cfg.inputs[i]));
+    const Eigen::MatrixXd expected = bare.A - b_cols * cfg.gains * s;
+    // Both models come from exact Jacobians through an LU solve; they differ
+    // by rounding only. 1e-10 of the largest entry.
+    const double scale = std::max(1.0, sas.A.cwiseAbs().maxCoeff());
+    EXPECT_LT((sas.A - expected).cwiseAbs().maxCoeff(), 1e-10 * scale);
+    EXPECT_LT((sas.B - bare.B).cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, bare.B.cwiseAbs().maxCoeff()));
+    // And the feedback is not trivially zero: it changes A by O(1).
+    EXPECT_GT((sas.A - bare.A).cwiseAbs().maxCoeff(), 1.0);
+  }
+}
+
+// The mixer is linear, e = K δ + b, so with the effectors as inputs the bare
+// model's B is B_eff K. The SAS acts only through the mixer, whose rows the
+// effector model removes, so its A is the bare A whether the SAS is engaged
+// or not.
+TEST(LinearizeStructure, EffectorInputsComposeWithTheMixer) {
+  auto ac = quadrotor::Build();
+  const OperatingPoint hover = TrimLevel(*ac, 0.0);
+  const OperatingPoint op = TrimLevel(*ac, 5.0, &hover);
+  LinearizeOptions bare_opt;
+  bare_opt.bare_airframe = true;
+  const LinearModel pilot = colibri::Linearize(*ac, op, bare_opt);
+  LinearizeOptions eff_opt = bare_opt;
+  eff_opt.inputs = LinearizeOptions::Inputs::kEffectors;
+  const LinearModel eff = colibri::Linearize(*ac, op, eff_opt);
+  LinearizeOptions eff_sas;
+  eff_sas.inputs = LinearizeOptions::Inputs::kEffectors;
+  const LinearModel eff_engaged = colibri::Linearize(*ac, op, eff_sas);
+
+  const auto& mix = dynamic_cast<const colibri::Mixer&>(*ac->FindBlock("mixer"));
+  const auto& sas = dynamic_cast<const colibri::Sas&>(*ac->FindBlock("sas"));
+  const colibri::MixerConfig& mc = mix.config();
+  ASSERT_EQ(eff.inputs.size(), mc.effectors.size());
+  // K from pilot inputs to effectors: the mixer reads the SAS signals, which
+  // equal the pilot inputs when the SAS is disengaged.
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(static_cast<long>(mc.effectors.size()),
+                                            static_cast<long>(pilot.inputs.size()));
+  for (size_t e = 0; e < mc.effectors.size(); ++e) {
+    const int row = Index(eff.inputs, mc.effectors[e].name);
+    for (size_t j = 0; j < mc.signals.size(); ++j) {
+      std::string in = mc.signals[j];
+      for (const auto& pi : sas.config().inputs)
+        if (sas.SignalName(pi) == in) in = pi;
+      k(row, Index(pilot.inputs, in)) += mc.k(static_cast<long>(e), static_cast<long>(j));
+    }
+  }
+  const double bscale = pilot.B.cwiseAbs().maxCoeff();
+  // Exact Jacobians and LU solves on both sides: rounding only.
+  EXPECT_LT((pilot.B - eff.B * k).cwiseAbs().maxCoeff(), 1e-10 * bscale);
+  const double ascale = std::max(1.0, pilot.A.cwiseAbs().maxCoeff());
+  EXPECT_LT((eff.A - pilot.A).cwiseAbs().maxCoeff(), 1e-10 * ascale);
+  EXPECT_LT((eff_engaged.A - pilot.A).cwiseAbs().maxCoeff(), 1e-10 * ascale);
+  EXPECT_LT((eff_engaged.B - eff.B).cwiseAbs().maxCoeff(), 1e-10 * eff.B.cwiseAbs().maxCoeff());
+}
+
+TEST(LinearizeStructure, OutputRows) {
+  auto ac = quadrotor::Build();
+  const OperatingPoint hover = TrimLevel(*ac, 0.0);
+  const OperatingPoint op = TrimLevel(*ac, 5.0, &hover);  // ż depends on u, w, θ here
+  LinearizeOptions lo;
+  lo.outputs = {"body.climb_rate", "rotor1.thrust", "body.theta", "rotor2.omega"};
+  const LinearModel lm = colibri::Linearize(*ac, op, lo);
+  ASSERT_EQ(lm.outputs, lo.outputs);
+  ASSERT_EQ(lm.C.rows(), 4);
+  const int iz = Index(lm.states, "body.z");
+
+  // climb_rate = −ż_d depends on ẋ only: C = −A(z, :), D = −B(z, :), exactly
+  // (one product by −1, the other terms are zero).
+  EXPECT_EQ(lm.C.row(0), Eigen::RowVectorXd(-lm.A.row(iz)));
+  EXPECT_EQ(lm.D.row(0), Eigen::RowVectorXd(-lm.B.row(iz)));
+  EXPECT_GT(lm.C.row(0).cwiseAbs().maxCoeff(), 1.0);  // ż = −sinθ u + cosθ w: 5 m/s on θ
+
+  // A differential state: a unit row of C, zero D.
+  const int ith = Index(lm.states, "body.theta");
+  for (int c = 0; c < lm.C.cols(); ++c) EXPECT_EQ(lm.C(2, c), c == ith ? 1.0 : 0.0);
+  EXPECT_EQ(lm.D.row(2).cwiseAbs().maxCoeff(), 0.0);
+
+  // An algebraic state: the elimination δz = Z_x δx + Z_u δu. Checked against
+  // central differences of the consistent completion (all algebraic states
+  // re-solved with the differential states and inputs held).
+  const int ithrust = ac->StateIndex("rotor1.thrust");
+  auto thrust_with = [&](int state, int input, double h) {
+    OperatingPoint p = op;
+    if (state >= 0) p.x[state] += h;
+    if (input >= 0) p.u[input] += h;
+    return Complete(*ac, p).x[ithrust];
+  };
+  // w [m/s]: h = 1e-3 m/s; T'''h²/6 relative ~ (h/v_i)² ≈ (1e-3/5)² = 4e-8,
+  // completion converged to ~1e-15 relative: tolerance 1e-6 relative.
+  const int sw = ac->StateIndex("body.w");
+  const double hw = 1e-3;
+  const double dt_dw = (thrust_with(sw, -1, hw) - thrust_with(sw, -1, -hw)) / (2 * hw);
+  EXPECT_NEAR(lm.C(1, Index(lm.states, "body.w")), dt_dw, 1e-6 * std::abs(dt_dw));
+  // q [rad/s] (the hub moves with q × r_hub and the SAS does not enter thrust).
+  const int sq = ac->StateIndex("body.q");
+  const double hq = 1e-4;
+  const double dt_dq = (thrust_with(sq, -1, hq) - thrust_with(sq, -1, -hq)) / (2 * hq);
+  EXPECT_NEAR(lm.C(1, Index(lm.states, "body.q")), dt_dq, 1e-6 * std::abs(dt_dq));
+  // col: 1e-4 of input = 0.01 rad/s of rotor speed, (δΩ/Ω)² ~ 1e-10.
+  const int icol = ac->InputIndex("col");
+  const double hc = 1e-4;
+  const double dt_dcol = (thrust_with(-1, icol, hc) - thrust_with(-1, icol, -hc)) / (2 * hc);
+  EXPECT_NEAR(lm.D(1, Index(lm.inputs, "col")), dt_dcol, 1e-6 * std::abs(dt_dcol));
+  EXPECT_GT(std::abs(dt_dcol), 1.0);  // ~2T/Ω · 100 rad/s per unit ≈ 1.2 N
+
+  // The effector state rotor2.omega = 620 + 100 col − 50 lat − 50 lon + 50 ped
+  // (rear-left ccw rotor) − SAS feedback: D is the mixer row (through the SAS,
+  // whose signals move one for one with the pilot inputs), to the rounding of
+  // the LU solve: 1e-12 relative.
+  const double tol = 1e-12 * quadrotor::kCollectivePerUnit;
+  EXPECT_NEAR(lm.D(3, Index(lm.inputs, "lat")), quadrotor::kSpeedPerUnit, tol);
+  EXPECT_NEAR(lm.D(3, Index(lm.inputs, "lon")), -quadrotor::kSpeedPerUnit, tol);
+  EXPECT_NEAR(lm.D(3, Index(lm.inputs, "col")), quadrotor::kCollectivePerUnit, tol);
+  EXPECT_NEAR(lm.D(3, Index(lm.inputs, "ped")), quadrotor::kSpeedPerUnit, tol);
+}
+
+// ---------------------------------------------------------------------------
+// 4. Modes
+// ---------------------------------------------------------------------------
+
+void ExpectModesConsistent(const LinearModel& lm) {
+  ASSERT_EQ(lm.modes.size(), lm.states.size());
+  Eigen::VectorXcd ev(static_cast<long>(lm.modes.size()));
+  for (size_t k = 0; k < lm.modes.size(); ++k) {
+    const colibri::Mode& m = lm.modes[k];
+    ev[static_cast<long>(k)] = m.eigenvalue;
+    EXPECT_DOUBLE_EQ(m.frequency, std::abs(m.eigenvalue));
+    if (m.frequency > 0.0) EXPECT_DOUBLE_EQ(m.damping, -m.eigenvalue.real() / m.frequency);
+    if (k > 0) EXPECT_LE(lm.modes[k - 1].frequency, m.frequency);
+    EXPECT_FALSE(m.dominant_states.empty());
+    EXPECT_LE(m.dominant_states.size(), 3u);
+    for (const auto& s : m.dominant_states)
+      EXPECT_NE(std::find(lm.states.begin(), lm.states.end(), s), lm.states.end()) << s;
+  }
+  // The modes are the eigenvalues of A (same algorithm: agreement to rounding).
+  const Eigen::VectorXcd ref = Eigen::EigenSolver<Eigen::MatrixXd>(lm.A, false).eigenvalues();
+  EXPECT_LT(SpectrumMismatch(ref, ev), 1e-12);
+}
+
+int CountNeutral(const LinearModel& lm) {
+  return static_cast<int>(std::count_if(lm.modes.begin(), lm.modes.end(), [](const colibri::Mode& m) {
+    return m.frequency < kNeutral;
+  }));
+}
+
+TEST(LinearizeModes, HoverBareIsUnstableAndSasStabilises) {
+  auto ac = quadrotor::Build();
+  const OperatingPoint op = TrimLevel(*ac, 0.0);
+  LinearizeOptions bare_opt;
+  bare_opt.bare_airframe = true;
+  const LinearModel bare = colibri::Linearize(*ac, op, bare_opt);
+  const LinearModel sas = colibri::Linearize(*ac, op);
+  ExpectModesConsistent(bare);
+  ExpectModesConsistent(sas);
+
+  // Bare airframe: the hovering oscillation (speed stability M_u > 0 coupled
+  // with pitch/roll through gravity) is divergent. By the symmetry of the X
+  // layout it appears twice, longitudinal (u, θ) and lateral (v, φ).
+  int unstable_oscillatory = 0;
+  for (const auto& m : bare.modes)
+    if (m.eigenvalue.real() > 1e-3 && std::abs(m.eigenvalue.imag()) > 1e-2) {
+      ++unstable_oscillatory;
+      EXPECT_LT(m.damping, 0.0);
+    }
+  EXPECT_EQ(unstable_oscillatory, 4);  // two complex pairs
+
+  // Neutral modes: x, y and ψ — nothing depends on them in still air over a
+  // flat earth, so their A columns are zero apart from kinematics: three zero
+  // eigenvalues in both models.
+  EXPECT_EQ(CountNeutral(bare), 3);
+  EXPECT_EQ(CountNeutral(sas), 3);
+
+  // SAS on: every other mode is stable, including the very slow altitude–
+  // density mode (descending → denser air → more thrust), whose eigenvalue is
+  // O(1e-3) 1/s.
+  for (const auto& m : sas.modes)
+    if (m.frequency >= kNeutral) EXPECT_LT(m.eigenvalue.real(), 0.0) << m.eigenvalue;
+
+  // That slow mode and the heave mode: in hover (w, z) decouple from the rest
+  // (symmetry) with ż = w and ẇ = Z_w w + Z_z z, so
+  //     λ = (Z_w ± √(Z_w² + 4 Z_z)) / 2.
+  // Rounding-level couplings move them by second order: 1e-9 relative.
+  const int iw = Index(sas.states, "body.w"), iz = Index(sas.states, "body.z");
+  const double zw = sas.A(iw, iw), zz = sas.A(iw, iz);
+  EXPECT_LT(zz, 0.0);  // denser air below
+  const double root = std::sqrt(zw * zw + 4.0 * zz);
+  const double slow = 0.5 * (zw + root), fast = 0.5 * (zw - root);
+  auto has = [&](const LinearModel& lm, double value) {
+    for (const auto& m : lm.modes)
+      if (std::abs(m.eigenvalue - value) < 1e-9 * std::abs(value)) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(sas, slow)) << slow;
+  EXPECT_TRUE(has(sas, fast)) << fast;
+  EXPECT_TRUE(has(bare, slow)) << slow;  // the SAS does not feed back w or z
+  EXPECT_GT(slow, -5e-3);
+  EXPECT_LT(slow, -5e-4);
+  // Its dominant state is the altitude.
+  for (const auto& m : sas.modes)
+    if (std::abs(m.eigenvalue - slow) < 1e-9 * std::abs(slow))
+      EXPECT_EQ(m.dominant_states.front(), "body.z");
+}
+
+TEST(LinearizeModes, FixedDensityMakesAltitudeNeutral) {
+  auto ac = quadrotor::Build();
+  // Blocks read the environment at every evaluation (EvalContext::env), so a
+  // fixed density set after Build() takes effect.
+  ac->environment().fixed_density = 1.225;
+  const OperatingPoint op = TrimLevel(*ac, 0.0);
+  const LinearModel sas = colibri::Linearize(*ac, op);
+  ExpectModesConsistent(sas);
+  // With ρ independent of z nothing depends on z either: four neutral modes.
+  EXPECT_EQ(CountNeutral(sas), 4);
+  EXPECT_EQ(sas.A.col(Index(sas.states, "body.z")).cwiseAbs().maxCoeff(), 0.0);
+  for (const auto& m : sas.modes)
+    if (m.frequency >= kNeutral) EXPECT_LT(m.eigenvalue.real(), 0.0) << m.eigenvalue;
+}
+
+// ---------------------------------------------------------------------------
+// 5. Index-1 check
+// ---------------------------------------------------------------------------
+
+// A first-order lag ẏ = −y + z whose algebraic state z is defined by either
+//   regular:   z − k u = 0        (index 1: A = −1, B = k, δz = k δu)
+//   singular:  y − u   = 0        (z absent from its own row: index 2)
+class LagBlock final : public colibri::Block {
+ public:
+  LagBlock(bool regular, double gain) : Block("lag"), regular_(regular), gain_(gain) {
+    colibri::StateSpec y;
+    y.name = "lag.y";
+    DeclareState(y);
+    colibri::StateSpec z;
+    z.name = "lag.z";
+    z.kind = colibri::StateKind::kAlgebraic;
+    DeclareState(z);
+    DeclareRef("u");
+  }
+  std::string type_name() const override { return "Lag"; }
+
+  template <typename T>
+  void Residual(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* r) const {
+    r[0] = in.xdot(0) + in.x(0) - in.x(1);
+    r[1] = regular_ ? T(in.x(1) - gain_ * in.ref(0)) : T(in.x(0) - in.ref(0));
+  }
+  template <typename T>
+  void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>&, T*) const {}
+
+  COLIBRI_AUTODIFF_BLOCK()
+
+  bool regular_;
+  double gain_;
+};
+
+COLIBRI_DEFINE_AUTODIFF_BLOCK(LagBlock)
+
+std::unique_ptr<Aircraft> LagAircraft(bool regular) {
+  auto ac = std::make_unique<Aircraft>();
+  ac->AddInput({"u", "-", 0.0, "test input"});
+  ac->Add(std::make_unique<LagBlock>(regular, 2.5));
+  ac->Finalize();
+  return ac;
+}
+
+TEST(LinearizeIndex, RegularAlgebraicRowIsEliminated) {
+  auto ac = LagAircraft(true);
+  LinearizeOptions lo;
+  lo.outputs = {"lag.z"};
+  const LinearModel lm = colibri::Linearize(*ac, ac->DefaultOperatingPoint(), lo);
+  ASSERT_EQ(lm.states, std::vector<std::string>{"lag.y"});
+  // Hand elimination: z = 2.5 u, ẏ = −y + 2.5 u. Exact in floating point.
+  EXPECT_EQ(lm.A(0, 0), -1.0);
+  EXPECT_EQ(lm.B(0, 0), 2.5);
+  EXPECT_EQ(lm.C(0, 0), 0.0);
+  EXPECT_EQ(lm.D(0, 0), 2.5);
+}
+
+TEST(LinearizeIndex, AlgebraicStateMissingFromItsRowIsRejected) {
+  auto ac = LagAircraft(false);
+  // M = [∂F/∂ẏ | ∂F/∂z] = [[1, −1], [0, 0]]: rank 1, null space (ẏ, z) = (1, 1).
+  COLIBRI_EXPECT_THROW_WITH(colibri::Linearize(*ac, ac->DefaultOperatingPoint()),
+                            colibri::SolverError, "not index 1", "lag.z", "rank 1 of 2");
+}
+
+}  // namespace
