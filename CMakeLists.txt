@@ -25,6 +25,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 add_subdirectory(src)
 

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   libeigen3-dev libsundials-dev libceres-dev
-  liburdfdom-dev libtinyxml2-dev
+  liburdfdom-dev liburdfdom-tools libtinyxml2-dev
   libgtest-dev libbenchmark-dev
   python3 python3-matplotlib
 )

@@ -12,6 +12,9 @@ add_library(colibri
   solvers/simulate.cpp
   solvers/eigen_linear_solver.cpp
   io/results.cpp
+  description/units.cpp
+  description/urdf_reader.cpp
+  description/parse_aircraft.cpp
 )
 add_library(colibri::colibri ALIAS colibri)
 set_target_properties(colibri PROPERTIES VERSION ${PROJECT_VERSION}
@@ -24,7 +27,9 @@ target_link_libraries(colibri
   PUBLIC Eigen3::Eigen Ceres::ceres
   PRIVATE colibri_warnings
           SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+          ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+target_include_directories(colibri PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 # ---- installation ------------------------------------------------------------
 include(GNUInstallDirs)
@@ -44,3 +49,10 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/colibriConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/colibriConfig.cmake
               ${PROJECT_BINARY_DIR}/colibriConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colibri)
+
+# ---- the command-line tool ---------------------------------------------------
+add_executable(colibri_cli cli/main.cpp)
+set_target_properties(colibri_cli PROPERTIES OUTPUT_NAME colibri
+                      INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(colibri_cli PRIVATE colibri colibri_warnings)
+install(TARGETS colibri_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

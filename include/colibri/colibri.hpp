@@ -13,6 +13,8 @@
 #include "colibri/core/errors.hpp"
 #include "colibri/core/rotation.hpp"
 #include "colibri/core/types.hpp"
+#include "colibri/description/aircraft_description.hpp"
+#include "colibri/description/units.hpp"
 #include "colibri/io/results.hpp"
 #include "colibri/solvers/input_signal.hpp"
 #include "colibri/solvers/linearize.hpp"

@@ -1,0 +1,69 @@
+#pragma once
+/// @file
+/// The aircraft description: a URDF file (links, fixed joints, inertials —
+/// parsed by urdfdom) with colibri extension elements (parsed with tinyxml2,
+/// keeping line numbers). Parsing produces plain data in SI units and FRD body
+/// axes (`AircraftDescription`); `BuildAircraft` turns it into blocks. The
+/// format is documented in docs/aircraft-format.md.
+///
+/// Every error names the file, the line, the element and what is accepted.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "colibri/blocks/disk_rotor.hpp"
+#include "colibri/blocks/mixer.hpp"
+#include "colibri/blocks/rigid_body.hpp"
+#include "colibri/blocks/sas.hpp"
+#include "colibri/core/aircraft.hpp"
+#include "colibri/solvers/trim.hpp"
+
+namespace colibri {
+
+/// Where something was declared.
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  std::string element;  ///< e.g. "colibri:rotor name='rotor1'"
+  /// "file:line: <element>"
+  std::string ToString() const;
+};
+
+struct RotorDescription {
+  DiskRotorConfig config;
+  std::string link;
+  SourceLocation where;
+};
+
+struct AircraftDescription {
+  std::string name;            ///< the robot's name
+  std::string file;            ///< path of the description file
+  std::string frame = "FRD";   ///< body axes the file is written in (FRD or FLU)
+  std::string base_link;
+  RigidBodyConfig body;        ///< lumped mass, inertia about the CG (FRD), drag, clamp
+  Eigen::Vector3d cg = Eigen::Vector3d::Zero();  ///< CG in the base link frame, FRD [m]
+  SourceLocation body_where;
+  std::vector<RotorDescription> rotors;
+  std::vector<InputSpec> inputs;  ///< pilot inputs (the mixer's)
+  bool has_mixer = false;
+  MixerConfig mixer;
+  SourceLocation mixer_where;
+  bool has_sas = false;
+  SasConfig sas;
+  SourceLocation sas_where;
+  Environment environment;
+  FlightCondition flight_condition;  ///< the default trim condition
+};
+
+/// Parses a description file. Throws ConfigError ("file:line: <element>: ...").
+AircraftDescription ParseAircraftFile(const std::string& path);
+
+/// Assembles and finalizes the aircraft a description describes. Errors from
+/// the blocks are reported with the location of the element that declared them.
+std::unique_ptr<Aircraft> BuildAircraft(const AircraftDescription& description);
+
+/// ParseAircraftFile then BuildAircraft.
+std::unique_ptr<Aircraft> LoadAircraft(const std::string& path);
+
+}  // namespace colibri

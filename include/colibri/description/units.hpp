@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// Units accepted in aircraft descriptions, converted to SI once, at load.
+
+#include <string>
+
+namespace colibri {
+
+enum class Dimension {
+  kNone,             ///< dimensionless: "" or "-"
+  kLength,           ///< m, cm, mm, in, ft
+  kArea,             ///< m^2, cm^2, in^2, ft^2
+  kAngle,            ///< rad, deg
+  kAngularVelocity,  ///< rad/s, rpm, deg/s, Hz (revolutions per second)
+  kVelocity,         ///< m/s, km/h, ft/s, kt
+  kAcceleration,     ///< m/s^2, ft/s^2
+  kMass,             ///< kg, g, lb, slug
+  kInertia,          ///< kg*m^2, g*cm^2, slug*ft^2, lb*ft^2
+  kStiffness,        ///< N*m/rad, ft*lbf/rad
+  kTemperatureDifference,  ///< K, degC
+  kDensity,          ///< kg/m^3, slug/ft^3
+  kTime,             ///< s, ms
+};
+
+/// The SI unit of a dimension, as written in messages ("m", "rad/s", ...).
+std::string SiUnit(Dimension d);
+/// The accepted spellings of a dimension's units, comma separated.
+std::string AcceptedUnits(Dimension d);
+/// Converts `value` given in `unit` to SI. An empty unit means SI. Returns
+/// false if the unit is not one of the dimension's accepted units.
+bool ConvertToSi(double value, const std::string& unit, Dimension d, double* si);
+
+}  // namespace colibri

@@ -1,0 +1,290 @@
+// colibri — command-line front end: trim, simulate, linearize and describe an
+// aircraft from its description file. Readable summaries go to stdout, result
+// files to the --out folder, errors to stderr with a non-zero exit status.
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "colibri/colibri.hpp"
+
+namespace {
+
+using colibri::ConfigError;
+
+constexpr const char* kUsage = R"(usage: colibri COMMAND AIRCRAFT.urdf [options]
+
+commands:
+  trim        solve a steady flight condition; writes DIR/trim.json
+  simulate    time response from the trim to pilot inputs; writes DIR/time_history.csv
+  linearize   linear model about the trim; writes DIR/linear_model.json
+  info        list blocks, states, inputs, effectors, outputs and couplings
+
+'colibri COMMAND --help' lists the options of a command.
+)";
+
+constexpr const char* kTrimOptions = R"(flight condition (values are SI unless a unit is appended, e.g. 20kt, 5deg):
+  --hover               hover (the default)
+  --speed V             airspeed [m/s]
+  --climb-rate V        rate of climb [m/s]
+  --sideslip B          sideslip angle [rad]
+  --turn-rate R         turn rate [rad/s]
+  --heading H           heading (course in forward flight) [rad]
+  --altitude H          altitude [m]
+trim problem:
+  --target NAME=VALUE   add an equation NAME = VALUE (a state or output; repeatable)
+  --free NAME           add an unknown (a given state, an input or a parameter; repeatable)
+  --fix NAME            hold a state or input at its initial value (repeatable)
+  --free-climb-rate     leave the climb rate free (drop the vertical-position row)
+  --tolerance T         convergence tolerance on the scaled residual (default 1e-8)
+output:
+  --out DIR             folder for the result files (default: .)
+)";
+
+struct Args {
+  std::string command, file, out = ".";
+  colibri::TrimSpec trim;
+  bool condition_given = false;
+  std::vector<colibri::InputSignal> inputs;
+  double duration = 10.0, rate = 100.0;
+  std::vector<std::string> outputs;
+  bool effector_inputs = false, bare = false;
+  bool help = false;
+};
+
+// A number with an optional unit suffix ("20kt", "5deg", "3000rpm", "-2.5").
+double Quantity(const std::string& text, colibri::Dimension d, const std::string& option) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw ConfigError("option " + option + ": '" + text + "' is not a number");
+  }
+  const std::string unit = text.substr(used);
+  double si = 0.0;
+  if (!std::isfinite(v) || !colibri::ConvertToSi(v, unit, d, &si))
+    throw ConfigError("option " + option + ": '" + text + "' has unit '" + unit +
+                      "'; accepted: " + colibri::AcceptedUnits(d) + " (or none, for SI)");
+  return si;
+}
+
+Args Parse(int argc, char** argv) {
+  Args a;
+  std::vector<std::string> v(argv + 1, argv + argc);
+  if (v.empty()) throw ConfigError("no command given\n" + std::string(kUsage));
+  a.command = v[0];
+  if (a.command == "--help" || a.command == "-h" || a.command == "help") {
+    a.help = true;
+    return a;
+  }
+  if (a.command != "trim" && a.command != "simulate" && a.command != "linearize" &&
+      a.command != "info")
+    throw ConfigError("unknown command '" + a.command + "'\n" + std::string(kUsage));
+  for (size_t i = 1; i < v.size(); ++i) {
+    const std::string& o = v[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= v.size()) throw ConfigError("option " + o + " needs a value");
+      return v[++i];
+    };
+    using colibri::Dimension;
+    auto& fc = a.trim.condition;
+    if (o == "--help" || o == "-h") a.help = true;
+    else if (o == "--out") a.out = value();
+    else if (o == "--hover") a.condition_given = true, fc.airspeed = 0.0;
+    else if (o == "--speed") a.condition_given = true, fc.airspeed = Quantity(value(), Dimension::kVelocity, o);
+    else if (o == "--climb-rate") a.condition_given = true, fc.climb_rate = Quantity(value(), Dimension::kVelocity, o);
+    else if (o == "--sideslip") a.condition_given = true, fc.sideslip = Quantity(value(), Dimension::kAngle, o);
+    else if (o == "--turn-rate") a.condition_given = true, fc.turn_rate = Quantity(value(), Dimension::kAngularVelocity, o);
+    else if (o == "--heading") a.condition_given = true, fc.heading = Quantity(value(), Dimension::kAngle, o);
+    else if (o == "--altitude") a.condition_given = true, fc.altitude = Quantity(value(), Dimension::kLength, o);
+    else if (o == "--target") {
+      const std::string t = value();
+      const size_t eq = t.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw ConfigError("option --target: expected NAME=VALUE, got '" + t + "'");
+      const std::string name = t.substr(0, eq);
+      // A unit suffix is understood for the common targets (rotor1.rpm=2500 needs none).
+      double val = 0.0;
+      try {
+        size_t used = 0;
+        val = std::stod(t.substr(eq + 1), &used);
+        if (used != t.size() - eq - 1) throw std::invalid_argument(t);
+      } catch (const std::exception&) {
+        throw ConfigError("option --target: '" + t.substr(eq + 1) + "' is not a number (SI units)");
+      }
+      a.trim.targets.emplace_back(name, val);
+    } else if (o == "--free") a.trim.free.push_back(value());
+    else if (o == "--fix") a.trim.fixed.push_back(value());
+    else if (o == "--free-climb-rate") a.trim.free_climb_rate = true;
+    else if (o == "--tolerance") a.trim.tolerance = Quantity(value(), Dimension::kNone, o);
+    else if (o == "--input") a.inputs.push_back(colibri::InputSignal::Parse(value()));
+    else if (o == "--input-file") {
+      for (auto& s : colibri::InputSignal::ReadCsv(value())) a.inputs.push_back(s);
+    } else if (o == "--duration") a.duration = Quantity(value(), Dimension::kTime, o);
+    else if (o == "--rate") a.rate = Quantity(value(), Dimension::kNone, o);
+    else if (o == "--output") a.outputs.push_back(value());
+    else if (o == "--inputs") {
+      const std::string k = value();
+      if (k == "pilot") a.effector_inputs = false;
+      else if (k == "effectors") a.effector_inputs = true;
+      else throw ConfigError("option --inputs: expected 'pilot' or 'effectors', got '" + k + "'");
+    } else if (o == "--bare") a.bare = true;
+    else if (!o.empty() && o[0] == '-') throw ConfigError("unknown option '" + o + "' (see 'colibri " + a.command + " --help')");
+    else if (a.file.empty()) a.file = o;
+    else throw ConfigError("unexpected argument '" + o + "' (one aircraft file only)");
+  }
+  if (!a.help && a.file.empty()) throw ConfigError("no aircraft file given (colibri " + a.command + " AIRCRAFT.urdf)");
+  if (!(a.duration > 0.0)) throw ConfigError("option --duration must be > 0 s");
+  if (!(a.rate > 0.0)) throw ConfigError("option --rate must be > 0 Hz");
+  return a;
+}
+
+void Help(const std::string& command) {
+  if (command == "trim") {
+    std::printf("usage: colibri trim AIRCRAFT.urdf [options]\n\nSolves the trim (Ceres) and writes DIR/trim.json.\n\n%s", kTrimOptions);
+  } else if (command == "simulate") {
+    std::printf("usage: colibri simulate AIRCRAFT.urdf [options]\n\n"
+                "Trims, then integrates (IDA) from the trim with the given inputs added to the\n"
+                "trim inputs; writes DIR/trim.json and DIR/time_history.csv (time, every state,\n"
+                "input and requested output; units on the second line).\n\n"
+                "inputs:\n"
+                "  --input CHANNEL:KIND:AMPLITUDE[:START[:DURATION]]   KIND: step pulse doublet 3211\n"
+                "                        sweep ramp; CHANNEL: a pilot input or a parameter (repeatable)\n"
+                "  --input-file FILE.csv first column time, one column per channel (deviations)\n"
+                "  --duration T          simulated time [s] (default 10)\n"
+                "  --rate HZ             output rate [Hz] (default 100)\n"
+                "  --output NAME         also record a derived output (repeatable)\n\n%s", kTrimOptions);
+  } else if (command == "linearize") {
+    std::printf("usage: colibri linearize AIRCRAFT.urdf [options]\n\n"
+                "Trims, then linearizes about the trim; writes DIR/trim.json and\n"
+                "DIR/linear_model.json (A, B, C, D, eigenvalues).\n\n"
+                "  --inputs pilot|effectors   inputs of the model (default pilot)\n"
+                "  --output NAME         an output row: any state or derived output (repeatable)\n"
+                "  --bare                bare airframe (SAS disengaged)\n\n%s", kTrimOptions);
+  } else if (command == "info") {
+    std::printf("usage: colibri info AIRCRAFT.urdf\n\nLists blocks, states, inputs, effectors, outputs and couplings,\n"
+                "and the trim problem of the default flight condition.\n");
+  } else {
+    std::printf("%s", kUsage);
+  }
+}
+
+std::string OutFile(const Args& a, const char* name) {
+  std::filesystem::create_directories(a.out);
+  return (std::filesystem::path(a.out) / name).string();
+}
+
+colibri::TrimResult DoTrim(const colibri::Aircraft& ac, const colibri::AircraftDescription& d,
+                           Args& a) {
+  if (!a.condition_given) {
+    const colibri::FlightCondition& f = d.flight_condition;
+    a.trim.condition = f;  // the description's default condition
+  }
+  a.trim.throw_on_failure = false;
+  colibri::TrimResult t = colibri::Trim(ac, a.trim);
+  colibri::WriteTrimJson(ac, t, OutFile(a, "trim.json"));
+  std::printf("%s\n", t.message.c_str());
+  const Eigen::VectorXd y = ac.Outputs(t.op);
+  std::printf("  %-10s %12s %10s %12s %12s %12s %10s\n", "rotor", "omega[rad/s]", "rpm",
+              "thrust[N]", "torque[N m]", "power[W]", "CT/sigma");
+  for (const auto& r : d.rotors) {
+    const std::string& n = r.config.name;
+    std::printf("  %-10s %12.4f %10.1f %12.5f %12.6f %12.3f %10.5f\n", n.c_str(),
+                y[ac.OutputIndex(n + ".omega")], y[ac.OutputIndex(n + ".rpm")],
+                t.op.x[ac.StateIndex(n + ".thrust")], t.op.x[ac.StateIndex(n + ".torque")],
+                y[ac.OutputIndex(n + ".power")], y[ac.OutputIndex(n + ".ct_over_sigma")]);
+  }
+  if (ac.FindState("body.phi") >= 0)
+    std::printf("  attitude: phi %.6f rad, theta %.6f rad, psi %.6f rad\n",
+                t.op.x[ac.StateIndex("body.phi")], t.op.x[ac.StateIndex("body.theta")],
+                t.op.x[ac.StateIndex("body.psi")]);
+  std::printf("  inputs:");
+  for (int i = 0; i < ac.num_inputs(); ++i)
+    std::printf(" %s=%.6f", ac.input(i).name.c_str(), t.op.u[i]);
+  std::printf("\n  wrote %s\n", OutFile(a, "trim.json").c_str());
+  if (!t.converged) throw colibri::SolverError(t.message);
+  return t;
+}
+
+int Run(Args& a) {
+  if (a.help) {
+    Help(a.command);
+    return 0;
+  }
+  const colibri::AircraftDescription d = colibri::ParseAircraftFile(a.file);
+  const auto ac = colibri::BuildAircraft(d);
+  if (a.command == "info") {
+    std::printf("aircraft '%s' from %s (frame %s, base link %s)\n", d.name.c_str(), d.file.c_str(),
+                d.frame.c_str(), d.base_link.c_str());
+    std::printf("mass %.6g kg, CG in the base frame (%.6g, %.6g, %.6g) m\n", d.body.mass, d.cg[0],
+                d.cg[1], d.cg[2]);
+    std::printf("%s", ac->Describe().c_str());
+    if (d.has_mixer) {
+      std::printf("effectors:");
+      for (const auto& e : d.mixer.effectors) std::printf(" %s [%s]", e.name.c_str(), e.unit.c_str());
+      std::printf("\n");
+    }
+    colibri::TrimSpec spec = a.trim;
+    if (!a.condition_given) spec.condition = d.flight_condition;
+    std::printf("trim problem of the default flight condition:\n%s",
+                colibri::DescribeTrimProblem(*ac, spec).c_str());
+    return 0;
+  }
+  const colibri::TrimResult t = DoTrim(*ac, d, a);
+  if (a.command == "simulate") {
+    colibri::SimulationOptions so;
+    so.duration = a.duration;
+    so.output_interval = 1.0 / a.rate;
+    so.outputs = a.outputs;
+    so.progress = a.duration > 30.0;
+    const colibri::TimeHistory th = colibri::Simulate(*ac, t.op, a.inputs, so);
+    th.WriteCsv(OutFile(a, "time_history.csv"));
+    std::printf("simulated %.3f s: %ld steps, %ld residual and %ld Jacobian evaluations, %.3f s wall\n",
+                a.duration, th.stats.steps, th.stats.residual_evaluations,
+                th.stats.jacobian_evaluations, th.stats.wall_seconds);
+    std::printf("  wrote %s\n", OutFile(a, "time_history.csv").c_str());
+  } else if (a.command == "linearize") {
+    colibri::LinearizeOptions lo;
+    lo.inputs = a.effector_inputs ? colibri::LinearizeOptions::Inputs::kEffectors
+                                  : colibri::LinearizeOptions::Inputs::kPilot;
+    lo.outputs = a.outputs;
+    lo.bare_airframe = a.bare;
+    const colibri::LinearModel lm = colibri::Linearize(*ac, t.op, lo);
+    colibri::WriteLinearModelJson(*ac, lm, OutFile(a, "linear_model.json"));
+    std::printf("linear model: %zu states, %zu inputs, %zu outputs (%s)\n", lm.states.size(),
+                lm.inputs.size(), lm.outputs.size(), a.bare ? "bare airframe" : "with SAS");
+    std::printf("  %14s %14s %12s %10s  dominant states\n", "Re", "Im", "freq[rad/s]", "damping");
+    for (const auto& m : lm.modes) {
+      std::printf("  %14.6f %14.6f %12.5f %10.5f ", m.eigenvalue.real(), m.eigenvalue.imag(),
+                  m.frequency, m.damping);
+      for (const auto& s : m.dominant_states) std::printf(" %s", s.c_str());
+      std::printf("\n");
+    }
+    std::printf("  wrote %s\n", OutFile(a, "linear_model.json").c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  try {
+    a = Parse(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "colibri: %s\n", e.what());
+    return 2;
+  }
+  try {
+    return Run(a);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "colibri: error: %s\n", e.what());
+    return 1;
+  }
+}

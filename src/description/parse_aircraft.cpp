@@ -1,0 +1,669 @@
+// Second pass over a description: the colibri extension elements, read with
+// tinyxml2 (which keeps line numbers), and the conversion to FRD body axes.
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "colibri/core/errors.hpp"
+#include "colibri/core/rotation.hpp"
+#include "colibri/description/aircraft_description.hpp"
+#include "colibri/description/units.hpp"
+#include "internal.hpp"
+
+namespace colibri {
+
+std::string SourceLocation::ToString() const {
+  return file + ":" + std::to_string(line) + ": <" + element + ">";
+}
+
+namespace {
+
+using tinyxml2::XMLElement;
+constexpr const char* kPrefix = "colibri:";
+
+// One parsed file: its path (for messages) and folder (for component files).
+struct Context {
+  std::string file;
+  std::filesystem::path dir;
+};
+
+std::string Label(const XMLElement* e) {
+  std::string s = e->Name();
+  if (const char* n = e->Attribute("name")) s += std::string(" name='") + n + "'";
+  return s;
+}
+
+[[noreturn]] void Fail(const Context& c, const XMLElement* e, const std::string& what) {
+  throw ConfigError(internal::Where(c.file, e->GetLineNum(), Label(e)) + what);
+}
+
+SourceLocation Locate(const Context& c, const XMLElement* e) {
+  return {c.file, e->GetLineNum(), Label(e)};
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+// Rejects attributes outside `allowed`.
+void CheckAttributes(const Context& c, const XMLElement* e, const std::vector<std::string>& allowed) {
+  for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    bool ok = false;
+    for (const auto& n : allowed) ok |= (n == a->Name());
+    if (!ok)
+      Fail(c, e, std::string("unknown attribute '") + a->Name() +
+                     "' (accepted: " + (allowed.empty() ? "none" : Join(allowed)) + ")");
+  }
+}
+
+std::string RequireAttribute(const Context& c, const XMLElement* e, const char* name) {
+  const char* v = e->Attribute(name);
+  if (!v || !*v) Fail(c, e, std::string("missing required attribute '") + name + "'");
+  return v;
+}
+
+std::string OptionalAttribute(const XMLElement* e, const char* name, const std::string& def = "") {
+  const char* v = e->Attribute(name);
+  return v ? v : def;
+}
+
+bool BoolAttribute(const Context& c, const XMLElement* e, const char* name, bool def) {
+  const char* v = e->Attribute(name);
+  if (!v) return def;
+  const std::string s = v;
+  if (s == "true" || s == "1") return true;
+  if (s == "false" || s == "0") return false;
+  Fail(c, e, std::string("attribute '") + name + "' must be true or false, got '" + s + "'");
+}
+
+double ParseDouble(const Context& c, const XMLElement* e, const std::string& text,
+                   const std::string& what) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
+    return v;
+  } catch (const std::exception&) {
+    Fail(c, e, what + " '" + text + "' is not a finite number");
+  }
+}
+
+std::vector<double> ParseList(const Context& c, const XMLElement* e, const std::string& text,
+                              const std::string& what) {
+  std::vector<double> out;
+  std::istringstream is(text);
+  std::string tok;
+  while (is >> tok) out.push_back(ParseDouble(c, e, tok, what));
+  return out;
+}
+
+std::vector<std::string> Words(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream is(text);
+  std::string w;
+  while (is >> w) out.push_back(w);
+  return out;
+}
+
+// ---- <colibri:param name value unit> ----------------------------------------
+
+struct ParamSpecXml {
+  const char* name;
+  Dimension dim;
+  bool required;
+  double def;
+  bool integer = false;
+};
+
+struct ParamValue {
+  double si;
+  const XMLElement* element;
+};
+
+// Reads the <colibri:param> children of `e` against `table`; values in
+// `inherited` (a component file) are overridden by `e`'s own.
+std::map<std::string, ParamValue> ReadParams(const Context& c, const XMLElement* e,
+                                             const std::vector<ParamSpecXml>& table,
+                                             std::map<std::string, ParamValue> inherited = {}) {
+  std::vector<std::string> names;
+  for (const auto& t : table) names.push_back(t.name);
+  for (const XMLElement* p = e->FirstChildElement("colibri:param"); p;
+       p = p->NextSiblingElement("colibri:param")) {
+    CheckAttributes(c, p, {"name", "value", "unit"});
+    const std::string n = RequireAttribute(c, p, "name");
+    const ParamSpecXml* spec = nullptr;
+    for (const auto& t : table)
+      if (n == t.name) spec = &t;
+    if (!spec)
+      Fail(c, p, "unknown parameter '" + n + "' in <" + Label(e) + "> (accepted: " + Join(names) +
+                     ")");
+    const double v = ParseDouble(c, p, RequireAttribute(c, p, "value"), "value of '" + n + "'");
+    const std::string unit = OptionalAttribute(p, "unit");
+    double si = 0.0;
+    if (!ConvertToSi(v, unit, spec->dim, &si))
+      Fail(c, p, "parameter '" + n + "': unit '" + unit + "' is not a unit of this quantity (accepted: " +
+                     (AcceptedUnits(spec->dim).empty() ? "none (dimensionless)" : AcceptedUnits(spec->dim)) +
+                     ")");
+    if (spec->integer && (si != std::floor(si)))
+      Fail(c, p, "parameter '" + n + "' must be a whole number, got " + std::to_string(v));
+    inherited[n] = {si, p};
+  }
+  for (const auto& t : table)
+    if (t.required && !inherited.count(t.name))
+      Fail(c, e, std::string("missing required parameter '") + t.name + "' [" + SiUnit(t.dim) +
+                     "] (write <colibri:param name=\"" + t.name + "\" value=\"...\" unit=\"...\"/>)");
+  return inherited;
+}
+
+double Get(const std::map<std::string, ParamValue>& m, const std::vector<ParamSpecXml>& table,
+           const char* name) {
+  auto it = m.find(name);
+  if (it != m.end()) return it->second.si;
+  for (const auto& t : table)
+    if (std::string(t.name) == name) return t.def;
+  throw Error(std::string("internal: no parameter table entry '") + name + "'");
+}
+
+// Rejects child elements outside `allowed`.
+void CheckChildren(const Context& c, const XMLElement* e, const std::vector<std::string>& allowed) {
+  for (const XMLElement* ch = e->FirstChildElement(); ch; ch = ch->NextSiblingElement()) {
+    bool ok = false;
+    for (const auto& n : allowed) ok |= (n == ch->Name());
+    if (!ok)
+      Fail(c, ch, std::string("unknown element <") + ch->Name() + "> inside <" + e->Name() +
+                      "> (accepted: " + (allowed.empty() ? "none" : Join(allowed)) + ")");
+  }
+}
+
+// Physical range check with the parameter's own line.
+void RequireRange(const Context& c, const XMLElement* owner,
+                  const std::map<std::string, ParamValue>& m, const char* name, bool ok,
+                  const std::string& rule) {
+  if (ok) return;
+  auto it = m.find(name);
+  const XMLElement* at = it != m.end() ? it->second.element : owner;
+  Fail(c, at, std::string("parameter '") + name + "' " + rule);
+}
+
+// ---- the elements ---------------------------------------------------------------
+
+const std::vector<ParamSpecXml>& RotorTable() {
+  static const std::vector<ParamSpecXml> t = {
+      {"blades", Dimension::kNone, true, 2, true},
+      {"radius", Dimension::kLength, true, 0},
+      {"chord", Dimension::kLength, true, 0},
+      {"twist", Dimension::kAngle, false, 0},
+      {"root_cutout", Dimension::kNone, false, 0},
+      {"lift_slope", Dimension::kNone, false, 5.73},
+      {"drag0", Dimension::kNone, false, 0.01},
+      {"drag2", Dimension::kNone, false, 0},
+      {"rotor_inertia", Dimension::kInertia, false, 0},
+      {"theta0", Dimension::kAngle, false, 0},
+      {"theta1c", Dimension::kAngle, false, 0},
+      {"theta1s", Dimension::kAngle, false, 0},
+      {"flap_inertia", Dimension::kInertia, false, 0},
+      {"flap_stiffness", Dimension::kStiffness, false, 0},
+      {"precone", Dimension::kAngle, false, 0},
+      {"omega_min", Dimension::kAngularVelocity, false, 0},
+      {"radial_points", Dimension::kNone, false, 8, true},
+      {"azimuth_points", Dimension::kNone, false, 24, true},
+  };
+  return t;
+}
+
+const std::vector<ParamSpecXml>& SpeedTable() {
+  static const std::vector<ParamSpecXml> t = {{"omega", Dimension::kAngularVelocity, true, 0}};
+  return t;
+}
+
+const std::vector<std::string> kRotorAttributes = {"name", "link", "sense", "model", "flap",
+                                                   "small_angle", "file"};
+const std::vector<std::string> kRotorChildren = {"colibri:param", "colibri:speed",
+                                                 "colibri:controls"};
+
+// A rotor element, possibly completed by a component file (JSBSim style).
+RotorDescription ReadRotor(const Context& c, const XMLElement* e,
+                           const internal::UrdfData& urdf, bool flu) {
+  CheckAttributes(c, e, kRotorAttributes);
+  CheckChildren(c, e, kRotorChildren);
+  RotorDescription rd;
+  rd.where = Locate(c, e);
+  DiskRotorConfig& r = rd.config;
+  r.name = RequireAttribute(c, e, "name");
+
+  // Component file: the same element syntax; the instance overrides it.
+  tinyxml2::XMLDocument comp_doc;
+  const XMLElement* comp = nullptr;
+  Context cc = c;
+  std::map<std::string, ParamValue> inherited;
+  if (const char* f = e->Attribute("file")) {
+    const std::filesystem::path path = c.dir / f;
+    cc.file = path.string();
+    cc.dir = path.parent_path();
+    if (comp_doc.LoadFile(cc.file.c_str()) != tinyxml2::XML_SUCCESS)
+      Fail(c, e, "cannot read component file '" + cc.file + "': " + comp_doc.ErrorStr());
+    comp = comp_doc.RootElement();
+    if (!comp || std::string(comp->Name()) != "colibri:rotor")
+      Fail(c, e, "component file '" + cc.file + "' must hold one <colibri:rotor> element");
+    CheckAttributes(cc, comp, {"sense", "model", "flap", "small_angle"});
+    CheckChildren(cc, comp, kRotorChildren);
+    inherited = ReadParams(cc, comp, RotorTable(), {});
+  }
+  auto attr = [&](const char* name, const std::string& def) {
+    if (const char* v = e->Attribute(name)) return std::string(v);
+    if (comp)
+      if (const char* v = comp->Attribute(name)) return std::string(v);
+    return def;
+  };
+  // Parameters: the component's, then the instance's. Required ones may come
+  // from either, so the instance is checked with the component's as inherited.
+  const auto params = ReadParams(c, e, RotorTable(), inherited);
+
+  rd.link = RequireAttribute(c, e, "link");
+  auto fr = urdf.frames.find(rd.link);
+  if (fr == urdf.frames.end()) {
+    std::vector<std::string> links;
+    for (const auto& [n, f] : urdf.frames) links.push_back(n), (void)f;
+    Fail(c, e, "link '" + rd.link + "' is not a link of the URDF (links: " + Join(links) + ")");
+  }
+  const std::string sense = attr("sense", "");
+  if (sense == "ccw") r.sense = RotationSense::kCcw;
+  else if (sense == "cw") r.sense = RotationSense::kCw;
+  else Fail(c, e, "attribute 'sense' must be 'ccw' or 'cw' (about the thrust axis, seen looking against the thrust), got '" + sense + "'");
+  const std::string model = attr("model", "disk");
+  if (model != "disk")
+    Fail(c, e, "rotor model '" + model + "' is not known (accepted: disk)");
+  const std::string flap = attr("flap", "rigid");
+  if (flap == "rigid") r.flap = FlapModel::kRigid;
+  else if (flap == "hinged") r.flap = FlapModel::kHinged;
+  else Fail(c, e, "attribute 'flap' must be 'rigid' or 'hinged', got '" + flap + "'");
+  const std::string sa = attr("small_angle", "false");
+  if (sa != "true" && sa != "false") Fail(c, e, "attribute 'small_angle' must be true or false");
+  r.small_angle = sa == "true";
+
+  const auto& t = RotorTable();
+  r.num_blades = static_cast<int>(Get(params, t, "blades"));
+  r.radius = Get(params, t, "radius");
+  r.chord = Get(params, t, "chord");
+  r.twist = Get(params, t, "twist");
+  r.root_cutout = Get(params, t, "root_cutout");
+  r.lift_slope = Get(params, t, "lift_slope");
+  r.drag0 = Get(params, t, "drag0");
+  r.drag2 = Get(params, t, "drag2");
+  r.rotor_inertia = Get(params, t, "rotor_inertia");
+  r.theta0 = Get(params, t, "theta0");
+  r.theta1c = Get(params, t, "theta1c");
+  r.theta1s = Get(params, t, "theta1s");
+  r.flap_inertia = Get(params, t, "flap_inertia");
+  r.flap_stiffness = Get(params, t, "flap_stiffness");
+  r.precone = Get(params, t, "precone");
+  r.omega_min = Get(params, t, "omega_min");
+  r.radial_points = static_cast<int>(Get(params, t, "radial_points"));
+  r.azimuth_points = static_cast<int>(Get(params, t, "azimuth_points"));
+  RequireRange(c, e, params, "radius", r.radius > 0.0, "must be > 0 m");
+  RequireRange(c, e, params, "chord", r.chord > 0.0 && r.chord < r.radius,
+               "must be > 0 m and smaller than the radius");
+  RequireRange(c, e, params, "blades", r.num_blades >= 1, "must be >= 1");
+  RequireRange(c, e, params, "root_cutout", r.root_cutout >= 0.0 && r.root_cutout < 1.0,
+               "must be in [0, 1) (a fraction of the radius)");
+  RequireRange(c, e, params, "lift_slope", r.lift_slope > 0.0, "must be > 0 per radian");
+  RequireRange(c, e, params, "rotor_inertia", r.rotor_inertia >= 0.0, "must be >= 0 kg*m^2");
+  if (r.flap == FlapModel::kHinged)
+    RequireRange(c, e, params, "flap_inertia", r.flap_inertia > 0.0,
+                 "must be > 0 kg*m^2 for a hinged rotor");
+
+  // Speed: <colibri:speed mode="constant|control" effector squared> + omega.
+  const XMLElement* sp = e->FirstChildElement("colibri:speed");
+  const Context* spc = &c;
+  if (!sp && comp) sp = comp->FirstChildElement("colibri:speed"), spc = &cc;
+  if (!sp) Fail(c, e, "missing required element <colibri:speed mode=\"constant|control\">");
+  CheckAttributes(*spc, sp, {"mode", "effector", "squared"});
+  CheckChildren(*spc, sp, {"colibri:param"});
+  const auto sparams = ReadParams(*spc, sp, SpeedTable());
+  const double omega = Get(sparams, SpeedTable(), "omega");
+  RequireRange(*spc, sp, sparams, "omega", omega > 0.0, "must be > 0 rad/s");
+  const std::string mode = RequireAttribute(*spc, sp, "mode");
+  const bool squared = BoolAttribute(*spc, sp, "squared", false);
+  if (mode == "constant") {
+    if (sp->Attribute("effector") || squared)
+      Fail(*spc, sp, "a constant-speed rotor takes no effector");
+    r.speed = SpeedSource::Constant(omega);
+  } else if (mode == "control") {
+    const std::string eff = OptionalAttribute(sp, "effector",
+                                              r.name + (squared ? ".omega_squared" : ".omega"));
+    r.speed = SpeedSource::Control(eff, omega, squared);
+  } else if (mode == "state") {
+    Fail(*spc, sp, "speed mode 'state' needs a propulsion model, which this version cannot load yet (accepted: constant, control)");
+  } else {
+    Fail(*spc, sp, "speed mode '" + mode + "' is not known (accepted: constant, control)");
+  }
+  // Mixed pitch: <colibri:controls theta0="effector" theta1c=... theta1s=.../>
+  if (const XMLElement* ctl = e->FirstChildElement("colibri:controls")) {
+    CheckAttributes(c, ctl, {"theta0", "theta1c", "theta1s"});
+    CheckChildren(c, ctl, {});
+    r.theta0_effector = OptionalAttribute(ctl, "theta0");
+    r.theta1c_effector = OptionalAttribute(ctl, "theta1c");
+    r.theta1s_effector = OptionalAttribute(ctl, "theta1s");
+  }
+
+  // Hub pose from the link (converted to FRD if the file is FLU).
+  internal::LinkFrame f = fr->second;
+  if (flu) {
+    const Eigen::Matrix3d m = Eigen::Vector3d(1, -1, -1).asDiagonal();
+    f.p = m * f.p;
+    f.r = m * f.r * m;
+  }
+  r.position = f.p;       // relative to the base origin; the builder subtracts the CG
+  r.orientation = f.r;
+  return rd;
+}
+
+}  // namespace
+
+AircraftDescription ParseAircraftFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open the description file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xml = ss.str();
+  Context c{path, std::filesystem::path(path).parent_path()};
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    throw ConfigError(path + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML: " +
+                      doc.ErrorStr());
+  const XMLElement* robot = doc.RootElement();
+  if (!robot || std::string(robot->Name()) != "robot")
+    throw ConfigError(path + ": the root element must be <robot> (a URDF file)");
+
+  // Line numbers of links, joints and inertials, for the URDF pass's messages.
+  std::map<std::string, int> lines;
+  for (const XMLElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const std::string n = OptionalAttribute(l, "name");
+    lines["link:" + n] = l->GetLineNum();
+    if (const XMLElement* i = l->FirstChildElement("inertial")) lines["inertial:" + n] = i->GetLineNum();
+  }
+  for (const XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+    lines["joint:" + OptionalAttribute(j, "name")] = j->GetLineNum();
+
+  // Which colibri elements exist; unknown ones are errors.
+  const std::vector<std::string> top = {"colibri:aircraft", "colibri:rotor", "colibri:mixer",
+                                        "colibri:sas"};
+  for (const XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string n = e->Name();
+    if (n.rfind(kPrefix, 0) != 0) continue;
+    bool ok = false;
+    for (const auto& t : top) ok |= (t == n);
+    if (!ok) Fail(c, e, "unknown colibri element (accepted under <robot>: " + Join(top) + ")");
+  }
+  const XMLElement* ac = robot->FirstChildElement("colibri:aircraft");
+  if (!ac)
+    throw ConfigError(path + ": missing <colibri:aircraft frame=\"FRD\"> (the element that makes "
+                      "this URDF a colibri aircraft)");
+  if (ac->NextSiblingElement("colibri:aircraft")) Fail(c, ac->NextSiblingElement("colibri:aircraft"), "only one <colibri:aircraft> is allowed");
+  CheckAttributes(c, ac, {"frame", "base_link"});
+  CheckChildren(c, ac, {"colibri:environment", "colibri:fuselage", "colibri:test_stand",
+                        "colibri:flight_condition"});
+
+  AircraftDescription d;
+  d.file = path;
+  d.name = OptionalAttribute(robot, "name");
+  d.frame = RequireAttribute(c, ac, "frame");
+  if (d.frame != "FRD" && d.frame != "FLU")
+    Fail(c, ac, "attribute 'frame' must be FRD (x forward, y right, z down) or FLU (URDF's usual x forward, y left, z up), got '" + d.frame + "'");
+  const bool flu = d.frame == "FLU";
+  const internal::UrdfData urdf = internal::ReadUrdf(xml, path, OptionalAttribute(ac, "base_link"), lines);
+  d.base_link = urdf.root_link;
+
+  // Body: lumped inertia, converted once to FRD (flips the xy and xz terms).
+  const Eigen::Matrix3d m = flu ? Eigen::Matrix3d(Eigen::Vector3d(1, -1, -1).asDiagonal())
+                                : Eigen::Matrix3d::Identity();
+  d.cg = m * urdf.cg;
+  d.body.mass = urdf.mass;
+  d.body.inertia = m * urdf.inertia * m;
+  d.body_where = Locate(c, ac);
+
+  if (const XMLElement* env = ac->FirstChildElement("colibri:environment")) {
+    static const std::vector<ParamSpecXml> t = {
+        {"gravity", Dimension::kAcceleration, false, IsaConstants::kStandardGravity},
+        {"altitude", Dimension::kLength, false, 0.0},
+        {"delta_isa", Dimension::kTemperatureDifference, false, 0.0},
+        {"density", Dimension::kDensity, false, 0.0},
+        {"wind_north", Dimension::kVelocity, false, 0.0},
+        {"wind_east", Dimension::kVelocity, false, 0.0},
+        {"wind_down", Dimension::kVelocity, false, 0.0}};
+    CheckAttributes(c, env, {});
+    CheckChildren(c, env, {"colibri:param"});
+    const auto p = ReadParams(c, env, t);
+    d.environment.gravity = Get(p, t, "gravity");
+    d.environment.datum_altitude = Get(p, t, "altitude");
+    d.environment.delta_isa = Get(p, t, "delta_isa");
+    d.environment.fixed_density = Get(p, t, "density");
+    d.environment.wind_ned =
+        Eigen::Vector3d(Get(p, t, "wind_north"), Get(p, t, "wind_east"), Get(p, t, "wind_down"));
+    RequireRange(c, env, p, "gravity", d.environment.gravity >= 0.0, "must be >= 0 m/s^2");
+    RequireRange(c, env, p, "density", d.environment.fixed_density >= 0.0,
+                 "must be > 0 kg/m^3 (or absent, for the ISA)");
+  }
+  if (const XMLElement* fus = ac->FirstChildElement("colibri:fuselage")) {
+    static const std::vector<ParamSpecXml> t = {{"drag_area_x", Dimension::kArea, false, 0.0},
+                                                {"drag_area_y", Dimension::kArea, false, 0.0},
+                                                {"drag_area_z", Dimension::kArea, false, 0.0}};
+    CheckAttributes(c, fus, {});
+    CheckChildren(c, fus, {"colibri:param"});
+    const auto p = ReadParams(c, fus, t);
+    d.body.drag_area = Eigen::Vector3d(Get(p, t, "drag_area_x"), Get(p, t, "drag_area_y"),
+                                       Get(p, t, "drag_area_z"));
+    for (const char* n : {"drag_area_x", "drag_area_y", "drag_area_z"})
+      RequireRange(c, fus, p, n, Get(p, t, n) >= 0.0, "must be >= 0 m^2");
+  }
+  if (const XMLElement* ts = ac->FirstChildElement("colibri:test_stand")) {
+    CheckAttributes(c, ts, {});
+    CheckChildren(c, ts, {});
+    d.body.clamped = true;
+  }
+  if (const XMLElement* fc = ac->FirstChildElement("colibri:flight_condition")) {
+    static const std::vector<ParamSpecXml> t = {
+        {"airspeed", Dimension::kVelocity, false, 0.0},
+        {"climb_rate", Dimension::kVelocity, false, 0.0},
+        {"sideslip", Dimension::kAngle, false, 0.0},
+        {"turn_rate", Dimension::kAngularVelocity, false, 0.0},
+        {"heading", Dimension::kAngle, false, 0.0},
+        {"altitude", Dimension::kLength, false, std::numeric_limits<double>::quiet_NaN()}};
+    CheckAttributes(c, fc, {});
+    CheckChildren(c, fc, {"colibri:param"});
+    const auto p = ReadParams(c, fc, t);
+    FlightCondition& f = d.flight_condition;
+    f.airspeed = Get(p, t, "airspeed");
+    f.climb_rate = Get(p, t, "climb_rate");
+    f.sideslip = Get(p, t, "sideslip");
+    f.turn_rate = Get(p, t, "turn_rate");
+    f.heading = Get(p, t, "heading");
+    f.altitude = Get(p, t, "altitude");
+    RequireRange(c, fc, p, "airspeed", f.airspeed >= 0.0, "must be >= 0 m/s");
+  }
+
+  // Rotors.
+  std::set<std::string> names = {"body"};
+  for (const XMLElement* e = robot->FirstChildElement("colibri:rotor"); e;
+       e = e->NextSiblingElement("colibri:rotor")) {
+    RotorDescription rd = ReadRotor(c, e, urdf, flu);
+    if (!names.insert(rd.config.name).second)
+      Fail(c, e, "the name '" + rd.config.name + "' is used twice");
+    rd.config.position -= d.cg;  // hub position relative to the CG
+    d.body.load_sources.push_back(rd.config.name);
+    d.rotors.push_back(std::move(rd));
+  }
+
+  // Effectors the blocks read, for checking the mixer.
+  std::map<std::string, std::string> readers;  // effector -> unit
+  for (const auto& rd : d.rotors) {
+    const DiskRotorConfig& r = rd.config;
+    if (r.speed.mode == SpeedMode::kControl)
+      readers[r.speed.signal] = r.speed.squared ? "rad^2/s^2" : "rad/s";
+    for (const std::string* s : {&r.theta0_effector, &r.theta1c_effector, &r.theta1s_effector})
+      if (!s->empty()) readers[*s] = "rad";
+  }
+
+  if (const XMLElement* mx = robot->FirstChildElement("colibri:mixer")) {
+    if (mx->NextSiblingElement("colibri:mixer")) Fail(c, mx->NextSiblingElement("colibri:mixer"), "only one <colibri:mixer> is allowed");
+    CheckAttributes(c, mx, {"name", "inputs"});
+    CheckChildren(c, mx, {"colibri:effector"});
+    d.has_mixer = true;
+    d.mixer_where = Locate(c, mx);
+    d.mixer.name = OptionalAttribute(mx, "name", "mixer");
+    const std::vector<std::string> inputs = Words(RequireAttribute(c, mx, "inputs"));
+    if (inputs.empty()) Fail(c, mx, "attribute 'inputs' names no pilot input");
+    for (const auto& in : inputs) {
+      if (!names.insert(in).second) Fail(c, mx, "pilot input '" + in + "' is named twice");
+      d.inputs.push_back({in, "-", 0.0, "pilot input"});
+    }
+    std::vector<const XMLElement*> rows;
+    for (const XMLElement* ef = mx->FirstChildElement("colibri:effector"); ef;
+         ef = ef->NextSiblingElement("colibri:effector"))
+      rows.push_back(ef);
+    if (rows.empty()) Fail(c, mx, "a mixer needs at least one <colibri:effector>");
+    d.mixer.k = Eigen::MatrixXd::Zero(static_cast<long>(rows.size()), static_cast<long>(inputs.size()));
+    d.mixer.bias = Eigen::VectorXd::Zero(static_cast<long>(rows.size()));
+    std::set<std::string> seen;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const XMLElement* ef = rows[i];
+      CheckAttributes(c, ef, {"name", "unit", "bias", "min", "max", "gains"});
+      CheckChildren(c, ef, {});
+      const std::string n = RequireAttribute(c, ef, "name");
+      if (!seen.insert(n).second) Fail(c, ef, "effector '" + n + "' appears twice");
+      auto rd = readers.find(n);
+      if (rd == readers.end()) {
+        std::vector<std::string> known;
+        for (const auto& [k, u] : readers) known.push_back(k), (void)u;
+        Fail(c, ef, "effector '" + n + "' drives no block (effectors the blocks read: " +
+                        (known.empty() ? "none" : Join(known)) + ")");
+      }
+      const Dimension dim = rd->second == "rad/s" ? Dimension::kAngularVelocity
+                            : rd->second == "rad" ? Dimension::kAngle
+                                                  : Dimension::kNone;
+      const std::string unit = OptionalAttribute(ef, "unit");
+      auto si = [&](double v, const char* what) {
+        double out = 0.0;
+        if (rd->second == "rad^2/s^2") {
+          if (!unit.empty() && unit != "rad^2/s^2")
+            Fail(c, ef, "unit of an omega_squared effector must be rad^2/s^2");
+          return v;
+        }
+        if (!ConvertToSi(v, unit, dim, &out))
+          Fail(c, ef, "unit '" + unit + "' is not a unit of this effector (accepted: " +
+                          AcceptedUnits(dim) + ")");
+        (void)what;
+        return out;
+      };
+      const std::vector<double> gains =
+          ParseList(c, ef, RequireAttribute(c, ef, "gains"), "gain");
+      if (gains.size() != inputs.size())
+        Fail(c, ef, "mixer row '" + n + "' has " + std::to_string(gains.size()) +
+                        " gains but the mixer has " + std::to_string(inputs.size()) +
+                        " inputs (" + Join(inputs) + "): K must be " +
+                        std::to_string(rows.size()) + " x " + std::to_string(inputs.size()));
+      for (size_t j = 0; j < gains.size(); ++j)
+        d.mixer.k(static_cast<long>(i), static_cast<long>(j)) = si(gains[j], "gain");
+      d.mixer.bias[static_cast<long>(i)] =
+          si(ParseDouble(c, ef, RequireAttribute(c, ef, "bias"), "bias"), "bias");
+      EffectorSpec spec;
+      spec.name = n;
+      spec.unit = rd->second;
+      if (ef->Attribute("min")) spec.lower = si(ParseDouble(c, ef, ef->Attribute("min"), "min"), "min");
+      if (ef->Attribute("max")) spec.upper = si(ParseDouble(c, ef, ef->Attribute("max"), "max"), "max");
+      if (!(spec.lower < spec.upper)) Fail(c, ef, "min must be smaller than max");
+      d.mixer.effectors.push_back(spec);
+    }
+    for (const auto& [k, u] : readers) {
+      (void)u;
+      if (!seen.count(k))
+        Fail(c, mx, "no <colibri:effector> drives '" + k + "', which a rotor reads");
+    }
+    d.mixer.signals = inputs;
+  } else if (!readers.empty()) {
+    throw ConfigError(path + ": rotors read effectors (" + readers.begin()->first +
+                      ", ...) but the file has no <colibri:mixer>");
+  }
+
+  if (const XMLElement* s = robot->FirstChildElement("colibri:sas")) {
+    if (!d.has_mixer) Fail(c, s, "a SAS needs a <colibri:mixer> (it feeds back to its inputs)");
+    CheckAttributes(c, s, {"name", "feedback", "engaged"});
+    CheckChildren(c, s, {"colibri:gains"});
+    d.has_sas = true;
+    d.sas_where = Locate(c, s);
+    d.sas.name = OptionalAttribute(s, "name", "sas");
+    d.sas.engaged = BoolAttribute(c, s, "engaged", true);
+    d.sas.inputs = d.mixer.signals;
+    d.sas.feedback = Words(RequireAttribute(c, s, "feedback"));
+    d.sas.gains = Eigen::MatrixXd::Zero(static_cast<long>(d.sas.inputs.size()),
+                                        static_cast<long>(d.sas.feedback.size()));
+    for (const XMLElement* g = s->FirstChildElement("colibri:gains"); g;
+         g = g->NextSiblingElement("colibri:gains")) {
+      CheckAttributes(c, g, {"input", "values"});
+      CheckChildren(c, g, {});
+      const std::string in = RequireAttribute(c, g, "input");
+      long row = -1;
+      for (size_t k = 0; k < d.sas.inputs.size(); ++k)
+        if (d.sas.inputs[k] == in) row = static_cast<long>(k);
+      if (row < 0) Fail(c, g, "input '" + in + "' is not a mixer input (" + Join(d.sas.inputs) + ")");
+      const std::vector<double> v = ParseList(c, g, RequireAttribute(c, g, "values"), "gain");
+      if (v.size() != d.sas.feedback.size())
+        Fail(c, g, "has " + std::to_string(v.size()) + " gains but the SAS feeds back " +
+                       std::to_string(d.sas.feedback.size()) + " states (" + Join(d.sas.feedback) + ")");
+      for (size_t k = 0; k < v.size(); ++k) d.sas.gains(row, static_cast<long>(k)) = v[k];
+    }
+    d.mixer.signals.clear();
+    for (const auto& in : d.sas.inputs) d.mixer.signals.push_back(d.sas.name + "." + in);
+  }
+  return d;
+}
+
+std::unique_ptr<Aircraft> BuildAircraft(const AircraftDescription& d) {
+  auto ac = std::make_unique<Aircraft>();
+  ac->environment() = d.environment;
+  auto located = [](const SourceLocation& w, auto&& make) {
+    try {
+      return make();
+    } catch (const ConfigError& e) {
+      throw ConfigError(w.ToString() + ": " + e.what());
+    }
+  };
+  located(d.body_where, [&] {
+    ac->Add(std::make_unique<RigidBody>(d.body));
+    return 0;
+  });
+  for (const auto& r : d.rotors)
+    located(r.where, [&] {
+      ac->Add(std::make_unique<DiskRotor>(r.config));
+      return 0;
+    });
+  for (const auto& in : d.inputs) ac->AddInput(in);
+  if (d.has_mixer)
+    located(d.mixer_where, [&] {
+      ac->Add(std::make_unique<Mixer>(d.mixer));
+      return 0;
+    });
+  if (d.has_sas)
+    located(d.sas_where, [&] {
+      ac->Add(std::make_unique<Sas>(d.sas));
+      return 0;
+    });
+  located(SourceLocation{d.file, 0, "robot"}, [&] {
+    ac->Finalize();
+    return 0;
+  });
+  return ac;
+}
+
+std::unique_ptr<Aircraft> LoadAircraft(const std::string& path) {
+  return BuildAircraft(ParseAircraftFile(path));
+}
+
+}  // namespace colibri

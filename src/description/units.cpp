@@ -1,0 +1,89 @@
+#include "colibri/description/units.hpp"
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace colibri {
+namespace {
+
+struct Unit {
+  const char* name;
+  double factor;  // SI value of one unit
+};
+
+// Exact definitions: 1 in = 0.0254 m, 1 ft = 0.3048 m, 1 lb = 0.45359237 kg,
+// 1 slug = 1 lbf s²/ft = 14.593902937 kg, 1 lbf = 4.4482216152605 N,
+// 1 kt = 1852/3600 m/s.
+constexpr double kFt = 0.3048, kLb = 0.45359237, kSlug = 14.593902937206364,
+                 kLbf = 4.4482216152605;
+
+const std::vector<Unit>& Table(Dimension d) {
+  static const std::vector<Unit> none = {{"", 1.0}, {"-", 1.0}};
+  static const std::vector<Unit> length = {
+      {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"ft", kFt}};
+  static const std::vector<Unit> area = {
+      {"m^2", 1.0}, {"cm^2", 1e-4}, {"in^2", 0.0254 * 0.0254}, {"ft^2", kFt * kFt}};
+  static const std::vector<Unit> angle = {{"rad", 1.0}, {"deg", M_PI / 180.0}};
+  static const std::vector<Unit> angvel = {
+      {"rad/s", 1.0}, {"rpm", M_PI / 30.0}, {"deg/s", M_PI / 180.0}, {"Hz", 2.0 * M_PI}};
+  static const std::vector<Unit> vel = {
+      {"m/s", 1.0}, {"km/h", 1.0 / 3.6}, {"ft/s", kFt}, {"kt", 1852.0 / 3600.0}};
+  static const std::vector<Unit> acc = {{"m/s^2", 1.0}, {"ft/s^2", kFt}};
+  static const std::vector<Unit> mass = {{"kg", 1.0}, {"g", 1e-3}, {"lb", kLb}, {"slug", kSlug}};
+  static const std::vector<Unit> inertia = {{"kg*m^2", 1.0},
+                                            {"g*cm^2", 1e-7},
+                                            {"slug*ft^2", kSlug * kFt * kFt},
+                                            {"lb*ft^2", kLb * kFt * kFt}};
+  static const std::vector<Unit> stiff = {{"N*m/rad", 1.0}, {"ft*lbf/rad", kFt * kLbf}};
+  static const std::vector<Unit> dtemp = {{"K", 1.0}, {"degC", 1.0}};
+  static const std::vector<Unit> dens = {{"kg/m^3", 1.0}, {"slug/ft^3", kSlug / (kFt * kFt * kFt)}};
+  static const std::vector<Unit> time = {{"s", 1.0}, {"ms", 1e-3}};
+  switch (d) {
+    case Dimension::kNone: return none;
+    case Dimension::kLength: return length;
+    case Dimension::kArea: return area;
+    case Dimension::kAngle: return angle;
+    case Dimension::kAngularVelocity: return angvel;
+    case Dimension::kVelocity: return vel;
+    case Dimension::kAcceleration: return acc;
+    case Dimension::kMass: return mass;
+    case Dimension::kInertia: return inertia;
+    case Dimension::kStiffness: return stiff;
+    case Dimension::kTemperatureDifference: return dtemp;
+    case Dimension::kDensity: return dens;
+    case Dimension::kTime: return time;
+  }
+  return none;
+}
+
+}  // namespace
+
+std::string SiUnit(Dimension d) {
+  const auto& t = Table(d);
+  return d == Dimension::kNone ? "-" : t.front().name;
+}
+
+std::string AcceptedUnits(Dimension d) {
+  std::string out;
+  for (const Unit& u : Table(d)) {
+    if (u.name[0] == '\0') continue;
+    out += (out.empty() ? "" : ", ") + std::string(u.name);
+  }
+  return out;
+}
+
+bool ConvertToSi(double value, const std::string& unit, Dimension d, double* si) {
+  if (unit.empty()) {
+    *si = value;
+    return true;
+  }
+  for (const Unit& u : Table(d))
+    if (unit == u.name) {
+      *si = value * u.factor;
+      return true;
+    }
+  return false;
+}
+
+}  // namespace colibri
