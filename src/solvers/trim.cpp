@@ -181,7 +181,9 @@ Problem Setup(const Aircraft& ac, const TrimSpec& spec, const OperatingPoint* gu
     p.base.xdot[iy] = v_ground[1];
     p.base.xdot[iz] = v_ground[2];
     p.base.xdot[ipsi] = fc.turn_rate;
-    if (!guess) p.base.x[ipsi] = fc.heading - fc.sideslip;
+    // In hover ψ is a given of the condition (its heading), whatever the guess;
+    // in forward flight ψ is an unknown and a guess's ψ is its starting value.
+    if (!guess || !sideslip_target) p.base.x[ipsi] = fc.heading - fc.sideslip;
     if (std::isfinite(fc.altitude)) p.base.x[iz] = ac.environment().datum_altitude - fc.altitude;
     given = {ix, iy, iz};
     if (!sideslip_target) given.push_back(ipsi);
@@ -402,7 +404,7 @@ TrimResult Trim(const Aircraft& ac, const TrimSpec& spec, const OperatingPoint* 
     for (int i = 0; i < std::min(5, p.num_equations()); ++i)
       os << ' ' << res.equation_names[order[i]] << '=' << res.residuals[order[i]];
     if (!res.active_limits.empty()) {
-      os << ". Unknowns at their limits (no trim exists within the limits):";
+      os << ". Unknowns at their limits (no trim may exist within them):";
       for (const auto& a : res.active_limits) os << ' ' << a << ';';
     }
   }

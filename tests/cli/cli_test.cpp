@@ -1,0 +1,205 @@
+// The colibri command-line tool: each command, its result files and their
+// fixed keys, --help, and errors (stderr, non-zero exit, no crash). The trim it
+// reports for the example quadrotor is bit-identical to the C++ API's trim of
+// the same description, and agrees with the aircraft built by hand in C++
+// (examples/host_app/quadrotor.hpp) to the trim tolerance.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "colibri/colibri.hpp"
+#include "quadrotor.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kQuad = std::string(COLIBRI_SOURCE_DIR) + "/examples/quadrotor/quadrotor.urdf";
+
+struct CliRun {
+  int status;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun Cli(const std::string& args) {
+  const std::string cmd = std::string(COLIBRI_CLI_PATH) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int rc = p ? pclose(p) : -1;
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path Scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("colibri_cli_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+// The number after "\"key\": " in a JSON text (the first occurrence after `from`).
+double JsonNumber(const std::string& json, const std::string& key, size_t from = 0) {
+  const std::string pat = "\"" + key + "\": ";
+  const size_t at = json.find(pat, from);
+  if (at == std::string::npos) throw std::runtime_error("no key " + key);
+  return std::stod(json.substr(at + pat.size()));
+}
+
+TEST(Cli, TrimWritesTheFixedKeys) {
+  const fs::path out = Scratch("trim");
+  const CliRun r = Cli("trim " + kQuad + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("trim converged"), std::string::npos);
+  const std::string j = Slurp(out / "trim.json");
+  for (const char* key : {"\"converged\": true", "\"residual_norm\"", "\"iterations\"",
+                          "\"unknowns\"", "\"states\"", "\"inputs\"", "\"effectors\"",
+                          "\"rotors\"", "\"name\": \"rotor1\"", "\"omega\"", "\"rpm\"",
+                          "\"thrust\"", "\"torque\"", "\"power\"", "\"ct\"", "\"cp\"",
+                          "\"ct_over_sigma\"", "\"mass\"", "\"weight\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  // Mass of the example (examples/quadrotor/quadrotor.urdf, base_link inertial).
+  EXPECT_EQ(JsonNumber(j, "mass"), 1.5);
+  // Four rotors carry the weight in hover: Σ thrust = m g (to the trim
+  // tolerance 1e-8 on the body rows, in units of g).
+  double thrust = 0.0;
+  size_t at = j.find("\"rotors\"");
+  for (int k = 0; k < 4; ++k) {
+    at = j.find("\"thrust\": ", at + 1);
+    thrust += JsonNumber(j, "thrust", at);
+  }
+  EXPECT_NEAR(thrust, JsonNumber(j, "weight"), 1e-7 * JsonNumber(j, "weight"));
+}
+
+TEST(Cli, TrimIsBitIdenticalToTheApiAndAgreesWithTheHandBuiltAircraft) {
+  const fs::path out = Scratch("bits");
+  ASSERT_EQ(Cli("trim " + kQuad + " --out " + out.string()).status, 0);
+  const std::string j = Slurp(out / "trim.json");
+  auto ac = colibri::LoadAircraft(kQuad);
+  const colibri::TrimResult api = colibri::Trim(*ac, colibri::TrimSpec{});
+  auto hand = quadrotor::Build();
+  const colibri::TrimResult ref = colibri::Trim(*hand, colibri::TrimSpec{});
+  ASSERT_EQ(ac->num_states(), hand->num_states());
+  const size_t states = j.find("\"states\"");
+  for (int i = 0; i < ac->num_states(); ++i) {
+    const std::string& n = ac->state(i).name;
+    // 17 significant digits round-trip a double exactly: equal, not near.
+    EXPECT_EQ(JsonNumber(j, n, states), api.op.x[i]) << n;
+    // The same aircraft built by hand: to the trim tolerance, relative to the
+    // state's scale (both solves stop below 1e-8 in scaled residual).
+    const int k = hand->StateIndex(n);
+    EXPECT_NEAR(api.op.x[i], ref.op.x[k], 1e-7 * std::max(1.0, std::abs(ref.op.x[k]))) << n;
+  }
+}
+
+TEST(Cli, ForwardFlightWithUnitsAndTargets) {
+  const fs::path out = Scratch("fwd");
+  // 20 kt = 10.2889 m/s. An extra equation (rotor1 at 6000 rpm) needs an extra
+  // unknown: rotor1's fixed-pitch parameter theta0.
+  const CliRun r = Cli("trim " + kQuad + " --speed 20kt --target rotor1.rpm=6000 --free rotor1.theta0 --out " +
+                    out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string j = Slurp(out / "trim.json");
+  // Level flight, no wind: the body velocity's magnitude is the airspeed
+  // 20 kt = 10.28889 m/s (position rows hold to 1e-8 relative).
+  const size_t st = j.find("\"states\"");
+  const double u = JsonNumber(j, "body.u", st), v = JsonNumber(j, "body.v", st),
+               w = JsonNumber(j, "body.w", st);
+  EXPECT_NEAR(std::sqrt(u * u + v * v + w * w), 20.0 * 1852.0 / 3600.0, 1e-7);
+  const size_t rot = j.find("\"name\": \"rotor1\"");
+  EXPECT_NEAR(JsonNumber(j, "rpm", rot), 6000.0, 1e-4);  // target scale 6 → 1e-8 · 6e3 ≈ 6e-5
+}
+
+TEST(Cli, SimulateWritesTimeHistoryWithUnits) {
+  const fs::path out = Scratch("sim");
+  const CliRun r = Cli("simulate " + kQuad +
+                    " --input lon:doublet:0.05:0.5:0.25 --duration 1.5 --rate 20 --output body.airspeed --out " +
+                    out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(out / "time_history.csv");
+  std::string header, units, line;
+  std::getline(in, header);
+  std::getline(in, units);
+  EXPECT_EQ(header.rfind("time,body.u,", 0), 0u) << header;
+  EXPECT_NE(header.find(",lon,"), std::string::npos);
+  EXPECT_NE(header.find("body.airspeed"), std::string::npos);
+  EXPECT_EQ(units.rfind("s,m/s,", 0), 0u) << units;
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 31);  // 1.5 s at 20 Hz: samples 0, 0.05, …, 1.5
+  EXPECT_TRUE(fs::exists(out / "trim.json"));
+}
+
+TEST(Cli, LinearizeWritesTheModel) {
+  const fs::path out = Scratch("lin");
+  const CliRun r = Cli("linearize " + kQuad + " --bare --output body.climb_rate --output rotor1.thrust --out " +
+                    out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string j = Slurp(out / "linear_model.json");
+  for (const char* key : {"\"states\"", "\"inputs\"", "\"outputs\"", "\"A\"", "\"B\"", "\"C\"",
+                          "\"D\"", "\"eigenvalues\"", "\"re\"", "\"im\"", "\"frequency\"",
+                          "\"damping\"", "\"dominant_states\"", "\"trim\""})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  // The effector form has the four rotor speeds as inputs.
+  ASSERT_EQ(Cli("linearize " + kQuad + " --inputs effectors --out " + out.string()).status, 0);
+  EXPECT_NE(Slurp(out / "linear_model.json").find("\"inputs\": [\"rotor1.omega\""), std::string::npos);
+}
+
+TEST(Cli, InfoAndHelp) {
+  const CliRun info = Cli("info " + kQuad);
+  ASSERT_EQ(info.status, 0) << info.out;
+  for (const char* s : {"rotor1 [DiskRotor]", "mixer [Mixer]", "sas [Sas]", "body.u",
+                        "effectors: rotor1.omega", "unknowns", "equations"})
+    EXPECT_NE(info.out.find(s), std::string::npos) << s;
+  for (const char* c : {"trim", "simulate", "linearize", "info"}) {
+    const CliRun h = Cli(std::string(c) + " --help");
+    EXPECT_EQ(h.status, 0) << c;
+    EXPECT_NE(h.out.find(std::string("usage: colibri ") + c), std::string::npos) << h.out;
+  }
+  EXPECT_EQ(Cli("--help").status, 0);
+}
+
+TEST(Cli, ErrorsGoToStderrWithNonZeroStatus) {
+  CliRun r = Cli("");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("no command given"), std::string::npos);
+  r = Cli("fly " + kQuad);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("unknown command 'fly'"), std::string::npos);
+  r = Cli("trim " + kQuad + " --bogus");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("unknown option '--bogus'"), std::string::npos);
+  r = Cli("trim " + kQuad + " --speed 20furlongs");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("accepted: m/s"), std::string::npos);
+  r = Cli("trim /nonexistent/plane.urdf");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("/nonexistent/plane.urdf: cannot open"), std::string::npos);
+  r = Cli("simulate " + kQuad + " --input lon:wiggle:1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("unknown kind 'wiggle'"), std::string::npos);
+  // A trim that cannot converge: a 30 m/s vertical climb is far beyond what the
+  // rotor-speed limits allow; the message names the residuals and the limits.
+  const fs::path out = Scratch("fail");
+  r = Cli("trim " + kQuad + " --climb-rate 30 --out " + out.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("did not converge"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("F(body.w)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rotor1.omega at"), std::string::npos) << r.out;
+  // The result file still records the failure for scripts.
+  EXPECT_NE(Slurp(out / "trim.json").find("\"converged\": false"), std::string::npos);
+}
+
+}  // namespace

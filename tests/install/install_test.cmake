@@ -1,0 +1,42 @@
+# Installs the build in BUILD_DIR to WORK_DIR/prefix, then configures, builds and
+# runs examples/host_app against that prefix with find_package(colibri).
+foreach(v BUILD_DIR SOURCE_DIR WORK_DIR)
+  if(NOT ${v})
+    message(FATAL_ERROR "install_test.cmake needs -D${v}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach(f include/colibri/colibri.hpp lib/cmake/colibri/colibriConfig.cmake
+          lib/cmake/colibri/colibriConfigVersion.cmake bin/colibri)
+  if(NOT EXISTS "${prefix}/${f}")
+    message(FATAL_ERROR "the installed tree lacks ${f}")
+  endif()
+endforeach()
+set(flags "")
+if(SANITIZE)
+  set(flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined")
+endif()
+run("configure host_app" ${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/host_app"
+    -B "${WORK_DIR}/build" "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release ${flags})
+run("build host_app" ${CMAKE_COMMAND} --build "${WORK_DIR}/build")
+run("run host_app" "${WORK_DIR}/build/host_app")
+if(NOT last_output MATCHES "hover trim: trim converged")
+  message(FATAL_ERROR "host_app built against the installed tree did not trim:\n${last_output}")
+endif()
+# The installed CLI runs from its own prefix too.
+run("installed colibri info" "${prefix}/bin/colibri" info "${SOURCE_DIR}/examples/quadrotor/quadrotor.urdf")
+if(NOT last_output MATCHES "rotor1 \\[DiskRotor\\]")
+  message(FATAL_ERROR "the installed colibri CLI did not describe the quadrotor:\n${last_output}")
+endif()
+message(STATUS "host_app built and ran against ${prefix}")
