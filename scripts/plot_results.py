@@ -4,8 +4,8 @@
 usage: plot_results.py DIR
 
 Reads DIR/time_history.csv (header of names, second line of units) and every
-DIR/linear_model*.json, and writes DIR/time_history.png and
-DIR/eigenvalues.png.
+linear_model*.json in DIR and its subfolders, and writes DIR/time_history.png
+and DIR/eigenvalues.png.
 """
 import csv
 import json
@@ -60,7 +60,7 @@ def plot_history(directory):
 
 
 def plot_eigenvalues(directory):
-    models = sorted(directory.glob("linear_model*.json"))
+    models = sorted(directory.glob("**/linear_model*.json"))
     if not models:
         return None
     fig, ax = plt.subplots(figsize=(7, 5))
@@ -69,7 +69,8 @@ def plot_eigenvalues(directory):
             lm = json.load(f)
         re = [e["re"] for e in lm["eigenvalues"]]
         im = [e["im"] for e in lm["eigenvalues"]]
-        ax.scatter(re, im, marker=marker, label=path.stem)
+        label = str(path.relative_to(directory).with_suffix(""))
+        ax.scatter(re, im, marker=marker, label=label)
     ax.axvline(0.0, color="k", lw=0.8)
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xlabel("Re λ [1/s]")

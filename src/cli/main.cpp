@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <map>
 #include <string>
@@ -53,6 +55,7 @@ struct Args {
   std::vector<colibri::InputSignal> inputs;
   double duration = 10.0, rate = 100.0;
   std::vector<std::string> outputs;
+  std::string initial;  ///< simulate from this trim.json instead of a new trim
   bool effector_inputs = false, bare = false;
   bool help = false;
 };
@@ -129,6 +132,7 @@ Args Parse(int argc, char** argv) {
     } else if (o == "--duration") a.duration = Quantity(value(), Dimension::kTime, o);
     else if (o == "--rate") a.rate = Quantity(value(), Dimension::kNone, o);
     else if (o == "--output") a.outputs.push_back(value());
+    else if (o == "--initial") a.initial = value();
     else if (o == "--inputs") {
       const std::string k = value();
       if (k == "pilot") a.effector_inputs = false;
@@ -159,7 +163,10 @@ void Help(const std::string& command) {
                 "  --input-file FILE.csv first column time, one column per channel (deviations)\n"
                 "  --duration T          simulated time [s] (default 10)\n"
                 "  --rate HZ             output rate [Hz] (default 100)\n"
-                "  --output NAME         also record a derived output (repeatable)\n\n%s", kTrimOptions);
+                "  --output NAME         also record a derived output (repeatable)\n"
+                "  --initial TRIM.json   start from the states and inputs of an earlier trim.json\n"
+                "                        (algebraic states are made consistent) instead of trimming\n\n%s",
+                kTrimOptions);
   } else if (command == "linearize") {
     std::printf("usage: colibri linearize AIRCRAFT.urdf [options]\n\n"
                 "Trims, then linearizes about the trim; writes DIR/trim.json and\n"
@@ -173,6 +180,46 @@ void Help(const std::string& command) {
   } else {
     std::printf("%s", kUsage);
   }
+}
+
+// Reads the "states" and "inputs" objects of a trim.json written by colibri.
+colibri::OperatingPoint ReadInitial(const colibri::Aircraft& ac, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the initial-condition file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string j = ss.str();
+  colibri::OperatingPoint op = ac.DefaultOperatingPoint();
+  auto section = [&](const std::string& key, auto&& assign) {
+    const size_t at = j.find("\"" + key + "\": {");
+    if (at == std::string::npos) throw ConfigError(path + ": no \"" + key + "\" object (not a trim.json?)");
+    size_t pos = j.find('{', at) + 1;
+    const size_t end = j.find('}', pos);
+    while (true) {
+      const size_t q0 = j.find('"', pos);
+      if (q0 == std::string::npos || q0 > end) break;
+      const size_t q1 = j.find('"', q0 + 1);
+      const std::string name = j.substr(q0 + 1, q1 - q0 - 1);
+      const size_t colon = j.find(':', q1);
+      const double v = std::stod(j.substr(colon + 1));
+      assign(name, v);
+      pos = j.find_first_of(",}", colon);
+      if (pos == std::string::npos || pos >= end) break;
+      ++pos;
+    }
+  };
+  int found = 0;
+  section("states", [&](const std::string& n, double v) {
+    const int i = ac.FindState(n);
+    if (i < 0) throw ConfigError(path + ": state '" + n + "' is not a state of this aircraft");
+    op.x[i] = v;
+    ++found;
+  });
+  if (found != ac.num_states())
+    throw ConfigError(path + ": has " + std::to_string(found) + " states, the aircraft has " +
+                      std::to_string(ac.num_states()));
+  section("inputs", [&](const std::string& n, double v) { op.u[ac.InputIndex(n)] = v; });
+  return op;
 }
 
 std::string OutFile(const Args& a, const char* name) {
@@ -236,20 +283,30 @@ int Run(Args& a) {
                 colibri::DescribeTrimProblem(*ac, spec).c_str());
     return 0;
   }
-  const colibri::TrimResult t = DoTrim(*ac, d, a);
   if (a.command == "simulate") {
+    colibri::OperatingPoint start;
+    if (a.initial.empty()) {
+      start = DoTrim(*ac, d, a).op;
+    } else {
+      start = ReadInitial(*ac, a.initial);
+      colibri::StoreSasReferences(*ac, &start);
+      std::printf("starting from %s\n", a.initial.c_str());
+    }
     colibri::SimulationOptions so;
     so.duration = a.duration;
     so.output_interval = 1.0 / a.rate;
     so.outputs = a.outputs;
     so.progress = a.duration > 30.0;
-    const colibri::TimeHistory th = colibri::Simulate(*ac, t.op, a.inputs, so);
+    const colibri::TimeHistory th = colibri::Simulate(*ac, start, a.inputs, so);
     th.WriteCsv(OutFile(a, "time_history.csv"));
     std::printf("simulated %.3f s: %ld steps, %ld residual and %ld Jacobian evaluations, %.3f s wall\n",
                 a.duration, th.stats.steps, th.stats.residual_evaluations,
                 th.stats.jacobian_evaluations, th.stats.wall_seconds);
     std::printf("  wrote %s\n", OutFile(a, "time_history.csv").c_str());
-  } else if (a.command == "linearize") {
+    return 0;
+  }
+  const colibri::TrimResult t = DoTrim(*ac, d, a);
+  if (a.command == "linearize") {
     colibri::LinearizeOptions lo;
     lo.inputs = a.effector_inputs ? colibri::LinearizeOptions::Inputs::kEffectors
                                   : colibri::LinearizeOptions::Inputs::kPilot;

@@ -142,6 +142,26 @@ TEST(Cli, SimulateWritesTimeHistoryWithUnits) {
   EXPECT_TRUE(fs::exists(out / "trim.json"));
 }
 
+TEST(Cli, SimulateFromAnEarlierTrim) {
+  const fs::path out = Scratch("initial");
+  ASSERT_EQ(Cli("trim " + kQuad + " --out " + out.string()).status, 0);
+  const CliRun r = Cli("simulate " + kQuad + " --initial " + (out / "trim.json").string() +
+                       " --duration 1 --rate 10 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("starting from"), std::string::npos);
+  // No input: the aircraft stays at the trim it started from. body.w is the
+  // third column; with no disturbance it stays at its trim value (zero, to the
+  // trim tolerance ~1e-8 m/s and IDA's absolute tolerance 1e-6).
+  std::ifstream in(out / "time_history.csv");
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  std::stringstream row(last);
+  std::string cell;
+  for (int k = 0; k < 4; ++k) std::getline(row, cell, ',');
+  EXPECT_NEAR(std::stod(cell), 0.0, 1e-6);
+  EXPECT_EQ(Cli("simulate " + kQuad + " --initial /nonexistent.json").status, 1);
+}
+
 TEST(Cli, LinearizeWritesTheModel) {
   const fs::path out = Scratch("lin");
   const CliRun r = Cli("linearize " + kQuad + " --bare --output body.climb_rate --output rotor1.thrust --out " +
