@@ -27,6 +27,10 @@ struct SimData {
   double seg_end = 0.0;  // inputs are evaluated as left limits here
   bool seg_end_is_break = false;
   bool saturate = true;
+  // Continuation across an input jump (see Initialize in Simulate): the inputs
+  // are u_from + blend (u(t) − u_from); blend = 1 is the plain signal.
+  double blend = 1.0;
+  Eigen::VectorXd u_from, p_from;
   std::string model_error, ida_message;
 
   void SetInputs(double t) {
@@ -38,6 +42,10 @@ struct SimData {
       const double v = (*signals)[k].Value(tq);
       if (input_of[k] >= 0) u[input_of[k]] += v;
       else p[param_of[k]] += v;
+    }
+    if (blend < 1.0) {
+      u = u_from + blend * (u - u_from);
+      p = p_from + blend * (p - p_from);
     }
   }
 };
@@ -196,11 +204,13 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
   check(IDASetMaxNumSteps(mem, opt.max_steps_per_output), "IDASetMaxNumSteps");
   if (opt.max_step > 0.0) check(IDASetMaxStep(mem, opt.max_step), "IDASetMaxStep");
 
+  std::string ic_note;  // how far a continuation across an input jump got
   auto fail = [&](double t, int flag) {
     std::ostringstream os;
     os << "time marching failed at t = " << t << " s (" << IDAGetReturnFlagName(flag) << ")";
     if (!d.ida_message.empty()) os << ": " << d.ida_message;
     if (!d.model_error.empty()) os << "; last model error: " << d.model_error;
+    if (!ic_note.empty()) os << "; " << ic_note;
     internal::Vector ewt(n, sc.ctx), ele(n, sc.ctx);
     if (IDAGetErrWeights(mem, ewt.v) == 0 && IDAGetEstLocalErrors(mem, ele.v) == 0) {
       long worst = 0;
@@ -259,6 +269,62 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
     th.stats.residual_evaluations += nre;
     th.stats.jacobian_evaluations += nje;
   };
+  // Consistent algebraic states and derivatives at t0 for the inputs that hold
+  // from t0 on. IDACalcIC takes full Newton steps from the left-limit point; after
+  // a large input jump such a step can overshoot a kink of the model (an
+  // effector reaching its limit, where the linearization still says "not
+  // saturated") into a region where a block refuses to evaluate (a rotor below
+  // its minimum speed), and IDACalcIC cannot recover from a failed residual in
+  // its line search. Then the jump is approached by continuation: the inputs
+  // move from their left limits to their new values in steps (halved on each
+  // failure, down to 1/256 of the jump), each step starting from the
+  // consistent point of the previous one.
+  auto initialize = [&](double t0, double tout1) {
+    const int flag0 = IDACalcIC(mem, IDA_YA_YDP_INIT, tout1);
+    if (flag0 >= 0) return;
+    const bool retry = flag0 == IDA_NO_RECOVERY || flag0 == IDA_FIRST_RES_FAIL ||
+                       flag0 == IDA_CONV_FAIL || flag0 == IDA_LINESEARCH_FAIL;
+    if (!retry) fail(t0, flag0);
+    // Inputs at t0 (right limit) and just before t0 (left limit).
+    const bool is_break = d.seg_end_is_break;
+    d.SetInputs(t0);
+    const Eigen::VectorXd u_to = d.u, p_to = d.p;
+    d.seg_end_is_break = false;
+    d.SetInputs(t0 - 1e-10 * std::max(1.0, std::abs(t0)));
+    d.seg_end_is_break = is_break;
+    if (d.u == u_to && d.p == p_to) fail(t0, flag0);  // no jump: nothing to approach
+    d.u_from = d.u;
+    d.p_from = d.p;
+    internal::Vector y0(n, sc.ctx), yp0(n, sc.ctx);
+    for (long i = 0; i < n; ++i) {
+      y0.data()[i] = y.data()[i];
+      yp0.data()[i] = yp.data()[i];
+    }
+    double done = 0.0, step = 0.5;
+    while (done < 1.0) {
+      const double target = std::min(1.0, done + step);
+      d.blend = target;
+      accumulate();
+      check(IDAReInit(mem, t0, y0.v, yp0.v), "IDAReInit");
+      const int flag = IDACalcIC(mem, IDA_YA_YDP_INIT, tout1);
+      if (flag >= 0) {
+        check(IDAGetConsistentIC(mem, y0.v, yp0.v), "IDAGetConsistentIC");
+        done = target;
+        continue;
+      }
+      step *= 0.5;
+      if (step < 1.0 / 256.0) {
+        d.blend = 1.0;
+        std::ostringstream note;
+        note << "no consistent initial point beyond " << 100.0 * done
+             << " % of the input jump (approached by continuation)";
+        ic_note = note.str();
+        fail(t0, flag);
+      }
+    }
+    d.blend = 1.0;  // IDA now holds the consistent point for the new inputs
+  };
+
   // Segments between input discontinuities.
   std::vector<double> ends = breaks;
   ends.push_back(opt.duration);
@@ -275,9 +341,9 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
       ++th.stats.reinitializations;
     }
     const double h = std::min(t1 - t0, opt.output_interval);
-    int flag = IDACalcIC(mem, IDA_YA_YDP_INIT, t0 + h);
-    if (flag < 0) fail(t0, flag);
+    initialize(t0, t0 + h);
     check(IDAGetConsistentIC(mem, y.v, yp.v), "IDAGetConsistentIC");
+    int flag = 0;
     if (s == 0) {
       record(0.0);
       next = 1;

@@ -182,7 +182,10 @@ OperatingPoint Complete(const Aircraft& ac, OperatingPoint op) {
       (ac.is_differential(i) ? op.xdot[i] : op.x[i]) -= step[i];
       rel = std::max(rel, std::abs(step[i]) / ac.state(i).scale);
     }
-    if (rel < 1e-15) return op;
+    // Newton converges quadratically: after a step below 1e-12 (scaled) the
+    // remaining error is at the rounding floor (~1e-14 scaled, where the
+    // iteration stagnates).
+    if (rel < 1e-12) return op;
   }
   ADD_FAILURE() << "consistent completion did not converge";
   return op;
@@ -219,7 +222,7 @@ TEST(LinearizeHeaveDamping, MatchesMomentumBladeElementClosedForm) {
   const double lambda = op.x[ac->StateIndex("rotor1.lambda_i")];
   const double omega = op.x[ac->StateIndex("rotor1.omega")];
   const double rho = ac->environment().Density(op.x[ac->StateIndex("body.z")]);
-  const double mass = 1.5;  // quadrotor::Options::mass
+  const double mass = o.mass;
   const double area = M_PI * c.radius * c.radius;
   const double a_eff = c.lift_slope * (1.0 - c.root_cutout * c.root_cutout);
   const double sigma = rotor.solidity();
@@ -228,8 +231,9 @@ TEST(LinearizeHeaveDamping, MatchesMomentumBladeElementClosedForm) {
 
   // Fuselage drag F = −½ρ|V| f V is quadratic, so its derivative vanishes at
   // V = 0. The model smooths |V| as √(|V|² + 1e-12) (rigid_body_impl.hpp), which
-  // leaves ∂F_z/∂w = −½ρ f_z (s + w²/s), s = √(|V|² + 1e-12) ≈ 1e-6 m/s: ~1e-8
-  // 1/s, i.e. 1e-8 relative — above the tolerance below, so it is added here.
+  // leaves ∂F_z/∂w = −½ρ f_z (s + w²/s), s = √(|V|² + 1e-12) ≈ 1e-6 m/s:
+  // −8.2e-9 1/s, i.e. 1.3e-8 relative — above the tolerance below, so it is
+  // added here.
   const double u = op.x[ac->StateIndex("body.u")], v = op.x[ac->StateIndex("body.v")],
                w = op.x[ac->StateIndex("body.w")];
   const double s = std::sqrt(u * u + v * v + w * w + 1e-12);
@@ -247,7 +251,9 @@ TEST(LinearizeHeaveDamping, MatchesMomentumBladeElementClosedForm) {
   // rounding. 1e-9 relative.
   EXPECT_NEAR(lm.A(iw, iw), expected, 1e-9 * std::abs(expected))
       << "rotor part " << z_w_rotors << ", drag part " << z_w_drag;
-  // Sanity of the magnitude: the brief's heave pole is about −0.6 1/s.
+  // Independent sanity of the magnitude: hover heave damping of a small
+  // multirotor is O(0.5 1/s); a lost factor (N, 2, R) in both the model and
+  // the closed form would leave this band.
   EXPECT_GT(lm.A(iw, iw), -0.7);
   EXPECT_LT(lm.A(iw, iw), -0.5);
 }
@@ -276,26 +282,41 @@ TEST_P(LinearizeVsFiniteDifference, EigenvaluesAndMatricesAgree) {
   const StateSpace fd = Eliminate(*ac, CentralDifferences(*ac, op));
   ASSERT_EQ(fd.states, lm.states);
 
-  // Matrices, compared in scaled units S⁻¹AS (S = state scales). The FD
-  // Jacobians are accurate to ~1e-10 relative (kFdStep); the elimination
-  // multiplies that by the conditioning of M. Observed differences are
-  // ~1e-9 of the largest scaled entry; 1e-7 leaves two decades.
+  // Matrices, compared in scaled units S⁻¹AS (S = state scales). Two error
+  // sources:
+  //  * truncation and rounding of the central differences: (h/L)² with h =
+  //    1e-5 max(|x|, scale) and L the length scale of the nonlinearity (~1 m/s
+  //    for the rotor loads at 5 m/s), i.e. ~1e-9 of the largest entry (the
+  //    observed worst is 4e-9); allowed 2e-8;
+  //  * in hover only, the fuselage drag −½ρ f_i s V_i with the smoothed speed
+  //    s = √(|V|² + 1e-12): the FD step (1e-5 m/s) exceeds the 1e-6 m/s
+  //    smoothing, so the secant slope is −½ρ f_i √(h² + 1e-12)/m instead of
+  //    −½ρ f_i 1e-6/m: an error ≤ ½ρ max(f) h/m = 8.2e-8 1/s on the diagonal
+  //    velocity entries (observed 7.4e-8 on w/w). Added as an absolute term.
   const Eigen::MatrixXd as = Scaled(*ac, lm.states, lm.A);
   const Eigen::MatrixXd dif = Scaled(*ac, lm.states, fd.a - lm.A);
   const double a_max = as.cwiseAbs().maxCoeff();
-  EXPECT_LT(dif.cwiseAbs().maxCoeff(), 1e-7 * a_max) << "largest scaled A entry " << a_max;
-  // B columns are per unit pilot input; the rows are scaled like A's.
+  const quadrotor::Options defaults;
+  const double rho = ac->environment().Density(op.x[ac->StateIndex("body.z")]);
+  const double drag_secant = 0.5 * rho * defaults.drag_area.maxCoeff() * kFdStep / defaults.mass;
+  EXPECT_LT(dif.cwiseAbs().maxCoeff(), 2e-8 * a_max + drag_secant)
+      << "largest scaled A entry " << a_max;
+  // B columns are per unit pilot input; the rows are scaled like A's. The
+  // inputs move only rotor speeds (smooth, L ~ Ω): truncation ~1e-10; the
+  // observed worst is 8e-11 of the largest entry. Allowed 1e-9.
   Eigen::MatrixXd bs = lm.B, bdif = fd.b - lm.B;
   for (int i = 0; i < bs.rows(); ++i) {
     const double si = ac->state(ac->StateIndex(lm.states[i])).scale;
     bs.row(i) /= si;
     bdif.row(i) /= si;
   }
-  EXPECT_LT(bdif.cwiseAbs().maxCoeff(), 1e-7 * bs.cwiseAbs().maxCoeff());
+  EXPECT_LT(bdif.cwiseAbs().maxCoeff(), 1e-9 * bs.cwiseAbs().maxCoeff());
 
-  // Eigenvalues: a perturbation δA moves a simple eigenvalue by ≤ κ‖δA‖; with
-  // ‖δA‖ ~ 1e-9‖A‖ and the modest eigenvector conditioning of this model the
-  // shifts are ~1e-8. 1e-6 relative (absolute below |λ| = 1 1/s).
+  // Eigenvalues: a perturbation δA moves a simple (or semisimple) eigenvalue
+  // by ≤ κ‖δA‖; with ‖δA‖ ≤ 1e-7 (above) and the modest eigenvector
+  // conditioning of this model the shifts are ≤ 1e-7 (observed 7.5e-8 in
+  // hover, from the drag secant; 5e-9 at 5 m/s). 1e-6 relative (absolute
+  // below |λ| = 1 1/s).
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(lm.A, false).eigenvalues();
   const Eigen::VectorXcd ev_fd = Eigen::EigenSolver<Eigen::MatrixXd>(fd.a, false).eigenvalues();
   EXPECT_LT(SpectrumMismatch(ev, ev_fd), 1e-6);
@@ -339,11 +360,13 @@ TEST(LinearizeStructure, SasClosesTheLoopExactly) {
     for (size_t i = 0; i < cfg.inputs.size(); ++i)
       b_cols.col(static_cast<long>(i)) = bare.B.col(Index(bare.inputs, cfg.inputs[i]));
     const Eigen::MatrixXd expected = bare.A - b_cols * cfg.gains * s;
-    // Both models come from exact Jacobians through an LU solve; they differ
-    // by rounding only. 1e-10 of the largest entry.
+    // Both models come from exact (Jet) Jacobians through an LU solve of a
+    // well-conditioned 56 × 56 system; they differ by rounding only (observed
+    // ~1e-16 of the largest entry). 1e-12 of the largest entry.
     const double scale = std::max(1.0, sas.A.cwiseAbs().maxCoeff());
-    EXPECT_LT((sas.A - expected).cwiseAbs().maxCoeff(), 1e-10 * scale);
-    EXPECT_LT((sas.B - bare.B).cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, bare.B.cwiseAbs().maxCoeff()));
+    EXPECT_LT((sas.A - expected).cwiseAbs().maxCoeff(), 1e-12 * scale);
+    EXPECT_LT((sas.B - bare.B).cwiseAbs().maxCoeff(),
+              1e-12 * std::max(1.0, bare.B.cwiseAbs().maxCoeff()));
     // And the feedback is not trivially zero: it changes A by O(1).
     EXPECT_GT((sas.A - bare.A).cwiseAbs().maxCoeff(), 1.0);
   }
@@ -385,12 +408,13 @@ TEST(LinearizeStructure, EffectorInputsComposeWithTheMixer) {
     }
   }
   const double bscale = pilot.B.cwiseAbs().maxCoeff();
-  // Exact Jacobians and LU solves on both sides: rounding only.
-  EXPECT_LT((pilot.B - eff.B * k).cwiseAbs().maxCoeff(), 1e-10 * bscale);
+  // Exact Jacobians and LU solves on both sides: rounding only (observed
+  // ≤ 3e-16 of the largest entry). 1e-12 of the largest entry.
+  EXPECT_LT((pilot.B - eff.B * k).cwiseAbs().maxCoeff(), 1e-12 * bscale);
   const double ascale = std::max(1.0, pilot.A.cwiseAbs().maxCoeff());
-  EXPECT_LT((eff.A - pilot.A).cwiseAbs().maxCoeff(), 1e-10 * ascale);
-  EXPECT_LT((eff_engaged.A - pilot.A).cwiseAbs().maxCoeff(), 1e-10 * ascale);
-  EXPECT_LT((eff_engaged.B - eff.B).cwiseAbs().maxCoeff(), 1e-10 * eff.B.cwiseAbs().maxCoeff());
+  EXPECT_LT((eff.A - pilot.A).cwiseAbs().maxCoeff(), 1e-12 * ascale);
+  EXPECT_LT((eff_engaged.A - pilot.A).cwiseAbs().maxCoeff(), 1e-12 * ascale);
+  EXPECT_LT((eff_engaged.B - eff.B).cwiseAbs().maxCoeff(), 1e-12 * eff.B.cwiseAbs().maxCoeff());
 }
 
 TEST(LinearizeStructure, OutputRows) {
@@ -425,22 +449,26 @@ TEST(LinearizeStructure, OutputRows) {
     if (input >= 0) p.u[input] += h;
     return Complete(*ac, p).x[ithrust];
   };
-  // w [m/s]: h = 1e-3 m/s; T'''h²/6 relative ~ (h/v_i)² ≈ (1e-3/5)² = 4e-8,
-  // completion converged to ~1e-15 relative: tolerance 1e-6 relative.
+  // w [m/s]: h = 1e-3 m/s; T'''h²/6 relative ~ (h/v_i)² ≈ (1e-3/5)² = 4e-8;
+  // the completion's rounding floor (~1e-14 × 3.8 N) over 2h adds ~2e-11.
+  // Tolerance 2e-7 relative (observed 8e-10).
   const int sw = ac->StateIndex("body.w");
   const double hw = 1e-3;
   const double dt_dw = (thrust_with(sw, -1, hw) - thrust_with(sw, -1, -hw)) / (2 * hw);
-  EXPECT_NEAR(lm.C(1, Index(lm.states, "body.w")), dt_dw, 1e-6 * std::abs(dt_dw));
-  // q [rad/s] (the hub moves with q × r_hub and the SAS does not enter thrust).
+  EXPECT_NEAR(lm.C(1, Index(lm.states, "body.w")), dt_dw, 2e-7 * std::abs(dt_dw));
+  // q [rad/s] (the hub moves with q × r_hub and the SAS does not enter thrust):
+  // h = 1e-4 rad/s moves the hub by 2e-5 m/s, far smaller truncation; the
+  // rounding floor over 2h is ~2e-10. Same tolerance (observed 1e-11).
   const int sq = ac->StateIndex("body.q");
   const double hq = 1e-4;
   const double dt_dq = (thrust_with(sq, -1, hq) - thrust_with(sq, -1, -hq)) / (2 * hq);
-  EXPECT_NEAR(lm.C(1, Index(lm.states, "body.q")), dt_dq, 1e-6 * std::abs(dt_dq));
-  // col: 1e-4 of input = 0.01 rad/s of rotor speed, (δΩ/Ω)² ~ 1e-10.
+  EXPECT_NEAR(lm.C(1, Index(lm.states, "body.q")), dt_dq, 2e-7 * std::abs(dt_dq));
+  // col: 1e-4 of input = 0.01 rad/s of rotor speed, (δΩ/Ω)² ~ 1e-10; same
+  // tolerance (observed 2e-11).
   const int icol = ac->InputIndex("col");
   const double hc = 1e-4;
   const double dt_dcol = (thrust_with(-1, icol, hc) - thrust_with(-1, icol, -hc)) / (2 * hc);
-  EXPECT_NEAR(lm.D(1, Index(lm.inputs, "col")), dt_dcol, 1e-6 * std::abs(dt_dcol));
+  EXPECT_NEAR(lm.D(1, Index(lm.inputs, "col")), dt_dcol, 2e-7 * std::abs(dt_dcol));
   EXPECT_GT(std::abs(dt_dcol), 1.0);  // ~2T/Ω · 100 rad/s per unit ≈ 1.2 N
 
   // The effector state rotor2.omega = 620 + 100 col − 50 lat − 50 lon + 50 ped
@@ -465,8 +493,12 @@ void ExpectModesConsistent(const LinearModel& lm) {
     const colibri::Mode& m = lm.modes[k];
     ev[static_cast<long>(k)] = m.eigenvalue;
     EXPECT_DOUBLE_EQ(m.frequency, std::abs(m.eigenvalue));
-    if (m.frequency > 0.0) EXPECT_DOUBLE_EQ(m.damping, -m.eigenvalue.real() / m.frequency);
-    if (k > 0) EXPECT_LE(lm.modes[k - 1].frequency, m.frequency);
+    // damping = −Re λ/|λ| (1 by convention for an exactly zero eigenvalue).
+    EXPECT_DOUBLE_EQ(m.damping,
+                     m.frequency > 0.0 ? -m.eigenvalue.real() / m.frequency : 1.0);
+    if (k > 0) {
+      EXPECT_LE(lm.modes[k - 1].frequency, m.frequency);
+    }
     EXPECT_FALSE(m.dominant_states.empty());
     EXPECT_LE(m.dominant_states.size(), 3u);
     for (const auto& s : m.dominant_states)
@@ -513,8 +545,11 @@ TEST(LinearizeModes, HoverBareIsUnstableAndSasStabilises) {
   // SAS on: every other mode is stable, including the very slow altitude–
   // density mode (descending → denser air → more thrust), whose eigenvalue is
   // O(1e-3) 1/s.
-  for (const auto& m : sas.modes)
-    if (m.frequency >= kNeutral) EXPECT_LT(m.eigenvalue.real(), 0.0) << m.eigenvalue;
+  for (const auto& m : sas.modes) {
+    if (m.frequency >= kNeutral) {
+      EXPECT_LT(m.eigenvalue.real(), 0.0) << m.eigenvalue;
+    }
+  }
 
   // That slow mode and the heave mode: in hover (w, z) decouple from the rest
   // (symmetry) with ż = w and ẇ = Z_w w + Z_z z, so
@@ -536,9 +571,12 @@ TEST(LinearizeModes, HoverBareIsUnstableAndSasStabilises) {
   EXPECT_GT(slow, -5e-3);
   EXPECT_LT(slow, -5e-4);
   // Its dominant state is the altitude.
-  for (const auto& m : sas.modes)
-    if (std::abs(m.eigenvalue - slow) < 1e-9 * std::abs(slow))
+  for (const auto& m : sas.modes) {
+    if (std::abs(m.eigenvalue - slow) < 1e-9 * std::abs(slow)) {
+      ASSERT_FALSE(m.dominant_states.empty());
       EXPECT_EQ(m.dominant_states.front(), "body.z");
+    }
+  }
 }
 
 TEST(LinearizeModes, FixedDensityMakesAltitudeNeutral) {
@@ -552,8 +590,11 @@ TEST(LinearizeModes, FixedDensityMakesAltitudeNeutral) {
   // With ρ independent of z nothing depends on z either: four neutral modes.
   EXPECT_EQ(CountNeutral(sas), 4);
   EXPECT_EQ(sas.A.col(Index(sas.states, "body.z")).cwiseAbs().maxCoeff(), 0.0);
-  for (const auto& m : sas.modes)
-    if (m.frequency >= kNeutral) EXPECT_LT(m.eigenvalue.real(), 0.0) << m.eigenvalue;
+  for (const auto& m : sas.modes) {
+    if (m.frequency >= kNeutral) {
+      EXPECT_LT(m.eigenvalue.real(), 0.0) << m.eigenvalue;
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------
