@@ -83,7 +83,7 @@ InputSignal InputSignal::Parse(const std::string& text) {
   const std::string form =
       "expected CHANNEL:KIND:AMPLITUDE[:START[:DURATION]] with KIND one of step, pulse, "
       "doublet, 3211, sweep, ramp";
-  if (parts.size() < 3 || parts.size() > 5 || parts[0].empty())
+  if (parts.size() < 3 || parts.size() > 5 || parts[0].empty() || text.back() == ':')
     throw ConfigError("input signal '" + text + "': " + form);
   InputSignal s;
   s.channel = parts[0];
@@ -125,6 +125,10 @@ std::vector<InputSignal> InputSignal::ReadCsv(const std::string& path) {
     throw ConfigError(path + ":1: the header must be 'time,<channel>[,<channel>...]'");
   std::vector<InputSignal> sig(header.size() - 1);
   for (size_t c = 1; c < header.size(); ++c) {
+    if (header[c].empty()) throw ConfigError(path + ":1: column " + std::to_string(c + 1) + " has no channel name");
+    for (size_t k = 1; k < c; ++k)
+      if (header[k] == header[c])
+        throw ConfigError(path + ":1: channel '" + header[c] + "' appears twice in the header");
     sig[c - 1].channel = header[c];
     sig[c - 1].kind = Kind::kTable;
   }

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -310,3 +311,21 @@ TEST(InputSignalReadCsv, BadFilesNameFileAndLine) {
 
 }  // namespace
 }  // namespace colibri
+
+namespace {
+
+// Review additions: a trailing colon and malformed CSV headers are errors.
+TEST(InputSignalReview, TrailingColonAndBadHeadersAreRejected) {
+  EXPECT_THROW(colibri::InputSignal::Parse("lon:step:1:"), colibri::ConfigError);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "colibri_csv_review";
+  std::filesystem::create_directories(dir);
+  const std::string dup = (dir / "dup.csv").string(), empty = (dir / "empty.csv").string();
+  std::ofstream(dup) << "time,lat,lat\n0,0,0\n1,1,1\n";
+  std::ofstream(empty) << "time,,lat\n0,0,0\n";
+  COLIBRI_EXPECT_THROW_WITH(colibri::InputSignal::ReadCsv(dup), colibri::ConfigError,
+                            "dup.csv:1:", "'lat' appears twice");
+  COLIBRI_EXPECT_THROW_WITH(colibri::InputSignal::ReadCsv(empty), colibri::ConfigError,
+                            "empty.csv:1:", "column 2 has no channel name");
+}
+
+}  // namespace

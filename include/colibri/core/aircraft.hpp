@@ -11,7 +11,10 @@
 /// with its own workspace) can share one aircraft.
 ///
 /// Name spaces: states, inputs and parameters share one name space (a reference
-/// names exactly one of them); outputs have their own.
+/// names exactly one of them); outputs have their own. A state and an output
+/// may share a name when they are the same quantity (a control-mode rotor's
+/// `rotor1.omega` output equals the mixer effector state of that name); look-ups
+/// that accept either (trim targets, linear-model outputs) take the state.
 
 #include <map>
 #include <memory>
@@ -75,7 +78,9 @@ class Aircraft {
   void AddBlock(std::unique_ptr<Block> block);
   /// Declares a pilot input channel, e.g. "lat" [-].
   void AddInput(InputSpec spec);
-  /// The environment; may be edited before Finalize (and read afterwards).
+  /// The environment. It is a value, not structure: it may be edited at any
+  /// time (blocks read it at every evaluation), but not while another thread
+  /// evaluates this aircraft.
   Environment& environment();
   const Environment& environment() const { return env_; }
   /// Lays out and resolves everything. Throws ConfigError naming the block and

@@ -28,6 +28,7 @@ struct LinearizeOptions {
   Inputs inputs = Inputs::kPilot;
   /// Output names: any state (differential or algebraic) or derived output.
   std::vector<std::string> outputs;
+  /// Disengage every SAS (the returned model's `op` then has `<sas>.engage` = 0).
   bool bare_airframe = false;
 };
 

@@ -45,7 +45,9 @@ struct SimulationStats {
   double wall_seconds = 0.0;
 };
 
-/// Sampled response. Row k of x/u/y is the sample at time[k].
+/// Sampled response. Row k of x/u/y is the sample at time[k]. A sample that
+/// falls exactly on an input discontinuity shows the state reached there and
+/// the input just before the jump (the integrator re-initializes after it).
 struct TimeHistory {
   std::vector<std::string> state_names, input_names, output_names;
   std::vector<std::string> state_units, input_units, output_units;
