@@ -26,8 +26,9 @@ struct UrdfData {
 };
 
 /// Reads links, fixed joints and inertials with urdfdom (its console output
-/// silenced); `lines` maps link and joint names to their line numbers for
-/// messages. Lumps every link's inertial about the composite CG.
+/// silenced, its first error quoted in ours); `lines` maps "link:<name>",
+/// "joint:<name>", "inertial:<link>", "robot" and "colibri:aircraft" to their
+/// line numbers for messages. Lumps every link's inertial about the composite CG.
 UrdfData ReadUrdf(const std::string& xml, const std::string& file, const std::string& base_link,
                   const std::map<std::string, int>& lines);
 

@@ -63,10 +63,22 @@ void CheckAttributes(const Context& c, const XMLElement* e, const std::vector<st
   }
 }
 
-std::string RequireAttribute(const Context& c, const XMLElement* e, const char* name) {
+// `accepted`, when given, lists the values the attribute takes (for the message).
+std::string RequireAttribute(const Context& c, const XMLElement* e, const char* name,
+                             const char* accepted = nullptr) {
   const char* v = e->Attribute(name);
-  if (!v || !*v) Fail(c, e, std::string("missing required attribute '") + name + "'");
+  if (!v || !*v)
+    Fail(c, e, std::string("missing required attribute '") + name + "'" +
+                   (accepted ? std::string(" (accepted: ") + accepted + ")" : std::string()));
   return v;
+}
+
+// Rejects a second `name` child of `e` (one that would otherwise be ignored).
+void OnlyOne(const Context& c, const XMLElement* e, const char* name) {
+  if (const XMLElement* first = e->FirstChildElement(name))
+    if (const XMLElement* second = first->NextSiblingElement(name))
+      Fail(c, second, std::string("only one <") + name + "> is allowed inside <" + e->Name() +
+                          "> (the first is at line " + std::to_string(first->GetLineNum()) + ")");
 }
 
 std::string OptionalAttribute(const XMLElement* e, const char* name, const std::string& def = "") {
@@ -114,6 +126,8 @@ std::vector<std::string> Words(const std::string& text) {
 
 // ---- <colibri:param name value unit> ----------------------------------------
 
+void CheckChildren(const Context& c, const XMLElement* e, const std::vector<std::string>& allowed);
+
 struct ParamSpecXml {
   const char* name;
   Dimension dim;
@@ -131,12 +145,14 @@ struct ParamValue {
 // `inherited` (a component file) are overridden by `e`'s own.
 std::map<std::string, ParamValue> ReadParams(const Context& c, const XMLElement* e,
                                              const std::vector<ParamSpecXml>& table,
-                                             std::map<std::string, ParamValue> inherited = {}) {
+                                             std::map<std::string, ParamValue> inherited = {},
+                                             bool check_required = true) {
   std::vector<std::string> names;
   for (const auto& t : table) names.push_back(t.name);
   for (const XMLElement* p = e->FirstChildElement("colibri:param"); p;
        p = p->NextSiblingElement("colibri:param")) {
     CheckAttributes(c, p, {"name", "value", "unit"});
+    CheckChildren(c, p, {});
     const std::string n = RequireAttribute(c, p, "name");
     const ParamSpecXml* spec = nullptr;
     for (const auto& t : table)
@@ -156,7 +172,7 @@ std::map<std::string, ParamValue> ReadParams(const Context& c, const XMLElement*
     inherited[n] = {si, p};
   }
   for (const auto& t : table)
-    if (t.required && !inherited.count(t.name))
+    if (check_required && t.required && !inherited.count(t.name))
       Fail(c, e, std::string("missing required parameter '") + t.name + "' [" + SiUnit(t.dim) +
                      "] (write <colibri:param name=\"" + t.name + "\" value=\"...\" unit=\"...\"/>)");
   return inherited;
@@ -233,6 +249,8 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
                            const internal::UrdfData& urdf, bool flu) {
   CheckAttributes(c, e, kRotorAttributes);
   CheckChildren(c, e, kRotorChildren);
+  OnlyOne(c, e, "colibri:speed");
+  OnlyOne(c, e, "colibri:controls");
   RotorDescription rd;
   rd.where = Locate(c, e);
   DiskRotorConfig& r = rd.config;
@@ -254,7 +272,10 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
       Fail(c, e, "component file '" + cc.file + "' must hold one <colibri:rotor> element");
     CheckAttributes(cc, comp, {"sense", "model", "flap", "small_angle"});
     CheckChildren(cc, comp, kRotorChildren);
-    inherited = ReadParams(cc, comp, RotorTable(), {});
+    // Required parameters may be left to the instance: checked below, once.
+    OnlyOne(cc, comp, "colibri:speed");
+    OnlyOne(cc, comp, "colibri:controls");
+    inherited = ReadParams(cc, comp, RotorTable(), {}, false);
   }
   auto attr = [&](const char* name, const std::string& def) {
     if (const char* v = e->Attribute(name)) return std::string(v);
@@ -266,14 +287,16 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
   // from either, so the instance is checked with the component's as inherited.
   const auto params = ReadParams(c, e, RotorTable(), inherited);
 
-  rd.link = RequireAttribute(c, e, "link");
+  std::vector<std::string> links;
+  for (const auto& [n, f] : urdf.frames) links.push_back(n), (void)f;
+  rd.link = RequireAttribute(c, e, "link", ("a link of the URDF: " + Join(links)).c_str());
   auto fr = urdf.frames.find(rd.link);
-  if (fr == urdf.frames.end()) {
-    std::vector<std::string> links;
-    for (const auto& [n, f] : urdf.frames) links.push_back(n), (void)f;
+  if (fr == urdf.frames.end())
     Fail(c, e, "link '" + rd.link + "' is not a link of the URDF (links: " + Join(links) + ")");
-  }
   const std::string sense = attr("sense", "");
+  if (sense.empty())
+    Fail(c, e, "missing required attribute 'sense' (accepted: ccw, cw; on the instance or in its "
+               "component file)");
   if (sense == "ccw") r.sense = RotationSense::kCcw;
   else if (sense == "cw") r.sense = RotationSense::kCw;
   else Fail(c, e, "attribute 'sense' must be 'ccw' or 'cw' (about the thrust axis, seen looking against the thrust), got '" + sense + "'");
@@ -329,7 +352,7 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
   const auto sparams = ReadParams(*spc, sp, SpeedTable());
   const double omega = Get(sparams, SpeedTable(), "omega");
   RequireRange(*spc, sp, sparams, "omega", omega > 0.0, "must be > 0 rad/s");
-  const std::string mode = RequireAttribute(*spc, sp, "mode");
+  const std::string mode = RequireAttribute(*spc, sp, "mode", "constant, control");
   const bool squared = BoolAttribute(*spc, sp, "squared", false);
   if (mode == "constant") {
     if (sp->Attribute("effector") || squared)
@@ -345,9 +368,13 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
     Fail(*spc, sp, "speed mode '" + mode + "' is not known (accepted: constant, control)");
   }
   // Mixed pitch: <colibri:controls theta0="effector" theta1c=... theta1s=.../>
-  if (const XMLElement* ctl = e->FirstChildElement("colibri:controls")) {
-    CheckAttributes(c, ctl, {"theta0", "theta1c", "theta1s"});
-    CheckChildren(c, ctl, {});
+  // Like <colibri:speed>, the instance's element replaces the component's.
+  const XMLElement* ctl = e->FirstChildElement("colibri:controls");
+  const Context* ctlc = &c;
+  if (!ctl && comp) ctl = comp->FirstChildElement("colibri:controls"), ctlc = &cc;
+  if (ctl) {
+    CheckAttributes(*ctlc, ctl, {"theta0", "theta1c", "theta1s"});
+    CheckChildren(*ctlc, ctl, {});
     r.theta0_effector = OptionalAttribute(ctl, "theta0");
     r.theta1c_effector = OptionalAttribute(ctl, "theta1c");
     r.theta1s_effector = OptionalAttribute(ctl, "theta1s");
@@ -379,11 +406,14 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
     throw ConfigError(path + ":" + std::to_string(doc.ErrorLineNum()) + ": malformed XML: " +
                       doc.ErrorStr());
   const XMLElement* robot = doc.RootElement();
-  if (!robot || std::string(robot->Name()) != "robot")
-    throw ConfigError(path + ": the root element must be <robot> (a URDF file)");
+  if (!robot) throw ConfigError(path + ":1: malformed XML: the file holds no element");
+  if (std::string(robot->Name()) != "robot")
+    Fail(c, robot, std::string("the root element is <") + robot->Name() +
+                       "> but must be <robot> (a URDF file; accepted root: robot)");
 
   // Line numbers of links, joints and inertials, for the URDF pass's messages.
   std::map<std::string, int> lines;
+  lines["robot"] = robot->GetLineNum();
   for (const XMLElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
     const std::string n = OptionalAttribute(l, "name");
     lines["link:" + n] = l->GetLineNum();
@@ -404,17 +434,22 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
   }
   const XMLElement* ac = robot->FirstChildElement("colibri:aircraft");
   if (!ac)
-    throw ConfigError(path + ": missing <colibri:aircraft frame=\"FRD\"> (the element that makes "
-                      "this URDF a colibri aircraft)");
-  if (ac->NextSiblingElement("colibri:aircraft")) Fail(c, ac->NextSiblingElement("colibri:aircraft"), "only one <colibri:aircraft> is allowed");
+    Fail(c, robot, "missing required element <colibri:aircraft frame=\"FRD|FLU\"> (the element "
+                   "that makes this URDF a colibri aircraft; accepted frames: FRD, FLU)");
+  OnlyOne(c, robot, "colibri:aircraft");
+  lines["colibri:aircraft"] = ac->GetLineNum();
   CheckAttributes(c, ac, {"frame", "base_link"});
   CheckChildren(c, ac, {"colibri:environment", "colibri:fuselage", "colibri:test_stand",
                         "colibri:flight_condition"});
+  for (const char* n : {"colibri:environment", "colibri:fuselage", "colibri:test_stand",
+                        "colibri:flight_condition"})
+    OnlyOne(c, ac, n);
 
   AircraftDescription d;
   d.file = path;
+  d.robot_where = Locate(c, robot);
   d.name = OptionalAttribute(robot, "name");
-  d.frame = RequireAttribute(c, ac, "frame");
+  d.frame = RequireAttribute(c, ac, "frame", "FRD, FLU");
   if (d.frame != "FRD" && d.frame != "FLU")
     Fail(c, ac, "attribute 'frame' must be FRD (x forward, y right, z down) or FLU (URDF's usual x forward, y left, z up), got '" + d.frame + "'");
   const bool flu = d.frame == "FLU";
@@ -512,7 +547,7 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
   }
 
   if (const XMLElement* mx = robot->FirstChildElement("colibri:mixer")) {
-    if (mx->NextSiblingElement("colibri:mixer")) Fail(c, mx->NextSiblingElement("colibri:mixer"), "only one <colibri:mixer> is allowed");
+    OnlyOne(c, robot, "colibri:mixer");
     CheckAttributes(c, mx, {"name", "inputs"});
     CheckChildren(c, mx, {"colibri:effector"});
     d.has_mixer = true;
@@ -588,11 +623,24 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
     }
     d.mixer.signals = inputs;
   } else if (!readers.empty()) {
-    throw ConfigError(path + ": rotors read effectors (" + readers.begin()->first +
-                      ", ...) but the file has no <colibri:mixer>");
+    // Point at the first rotor that reads an effector.
+    for (const auto& rd : d.rotors) {
+      const DiskRotorConfig& r = rd.config;
+      std::string read;
+      if (r.speed.mode == SpeedMode::kControl) read = r.speed.signal;
+      for (const std::string* s : {&r.theta0_effector, &r.theta1c_effector, &r.theta1s_effector})
+        if (read.empty() && !s->empty()) read = *s;
+      if (read.empty()) continue;
+      throw ConfigError(internal::Where(rd.where.file, rd.where.line, rd.where.element) +
+                        "reads the effector '" + read +
+                        "' but the file has no <colibri:mixer> to drive it (add a <colibri:mixer> "
+                        "with an <colibri:effector name=\"" + read +
+                        "\">, or use <colibri:speed mode=\"constant\"> and fixed pitch)");
+    }
   }
 
   if (const XMLElement* s = robot->FirstChildElement("colibri:sas")) {
+    OnlyOne(c, robot, "colibri:sas");
     if (!d.has_mixer) Fail(c, s, "a SAS needs a <colibri:mixer> (it feeds back to its inputs)");
     CheckAttributes(c, s, {"name", "feedback", "engaged"});
     CheckChildren(c, s, {"colibri:gains"});
@@ -655,10 +703,24 @@ std::unique_ptr<Aircraft> BuildAircraft(const AircraftDescription& d) {
       ac->Add(std::make_unique<Sas>(d.sas));
       return 0;
     });
-  located(SourceLocation{d.file, 0, "robot"}, [&] {
+  // Finalize names the block at fault ("block 'sas' reads ..."): report the
+  // element that declared that block, else the <robot> element.
+  try {
     ac->Finalize();
-    return 0;
-  });
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    SourceLocation where = d.robot_where;
+    size_t best = std::string::npos;
+    auto consider = [&](const std::string& block, const SourceLocation& w) {
+      const size_t at = msg.find("block '" + block + "'");
+      if (at < best) best = at, where = w;
+    };
+    consider(d.body.name, d.body_where);
+    for (const auto& r : d.rotors) consider(r.config.name, r.where);
+    if (d.has_mixer) consider(d.mixer.name, d.mixer_where);
+    if (d.has_sas) consider(d.sas.name, d.sas_where);
+    throw ConfigError(where.ToString() + ": " + msg);
+  }
   return ac;
 }
 

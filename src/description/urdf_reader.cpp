@@ -28,28 +28,55 @@ int LineOf(const std::map<std::string, int>& lines, const std::string& key) {
   return it == lines.end() ? 0 : it->second;
 }
 
+// Keeps urdfdom's first error message (instead of printing it) so that ours
+// can quote it.
+class KeepFirstError : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first.empty()) first = text;
+  }
+  std::string first;
+};
+
 }  // namespace
 
 UrdfData ReadUrdf(const std::string& xml, const std::string& file, const std::string& base_link,
                   const std::map<std::string, int>& lines) {
-  // urdfdom reports its errors through console_bridge in its own words;
-  // silence it and say what is wrong in ours.
-  console_bridge::noOutputHandler();
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  console_bridge::restorePreviousOutputHandler();
+  // urdfdom reports its errors through console_bridge; keep the first one
+  // (nothing is printed) and quote it in our message. The guard restores the
+  // previous handler however parseURDF returns.
+  KeepFirstError keep;
+  struct Restore {
+    ~Restore() { console_bridge::restorePreviousOutputHandler(); }
+  };
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    console_bridge::useOutputHandler(&keep);
+    const Restore restore;
+    model = urdf::parseURDF(xml);
+  }
+  const std::string robot = Where(file, LineOf(lines, "robot"), "robot");
+  const std::string aircraft = Where(file, LineOf(lines, "colibri:aircraft"), "colibri:aircraft");
   if (!model)
-    throw ConfigError(file +
-                      ": not a valid URDF: urdfdom could not build a model from its <link> and "
+    throw ConfigError(robot +
+                      "not a valid URDF: urdfdom could not build a model from its <link> and "
                       "<joint> elements (each link needs a unique name, each joint a type, a "
-                      "parent and a child link, and the links must form one tree)");
+                      "parent and a child link, and the links must form one tree)" +
+                      (keep.first.empty() ? std::string() : "; urdfdom says: " + keep.first));
   UrdfData out;
   out.root_link = model->getRoot() ? model->getRoot()->name : "";
   const std::string base = base_link.empty() ? out.root_link : base_link;
-  if (!model->getLink(base))
-    throw ConfigError(file + ": base link '" + base + "' is not a link of the URDF");
+  if (!model->getLink(base)) {
+    std::vector<urdf::LinkSharedPtr> all;
+    model->getLinks(all);
+    std::string names;
+    for (const auto& l : all) names += (names.empty() ? "" : ", ") + l->name;
+    throw ConfigError(aircraft + "base_link '" + base + "' is not a link of the URDF (links: " +
+                      names + ")");
+  }
   if (base != out.root_link)
-    throw ConfigError(file + ": base link '" + base + "' must be the root of the URDF tree ('" +
-                      out.root_link + "')");
+    throw ConfigError(aircraft + "base_link '" + base + "' must be the root of the URDF tree (accepted: " +
+                      out.root_link + ", or leave base_link out)");
 
   // Frames of every link relative to the base, through fixed joints only.
   std::function<void(const urdf::LinkConstSharedPtr&, const LinkFrame&)> walk =
@@ -57,10 +84,11 @@ UrdfData ReadUrdf(const std::string& xml, const std::string& file, const std::st
         out.frames[link->name] = f;
         for (const auto& j : link->child_joints) {
           if (j->type != urdf::Joint::FIXED)
-            throw ConfigError(Where(file, LineOf(lines, "joint:" + j->name), "joint") + "joint '" +
-                              j->name +
+            throw ConfigError(Where(file, LineOf(lines, "joint:" + j->name),
+                                    "joint name='" + j->name + "'") +
+                              "joint '" + j->name +
                               "' is not fixed: colibri reads rotor mounts and payloads as "
-                              "fixed joints only (type=\"fixed\")");
+                              "fixed joints only (accepted: type=\"fixed\")");
           const urdf::Pose& o = j->parent_to_joint_origin_transform;
           LinkFrame c;
           c.r = f.r * Rotation(o.rotation);
@@ -104,7 +132,8 @@ UrdfData ReadUrdf(const std::string& xml, const std::string& file, const std::st
     parts.push_back({in.mass, f.p + f.r * Vector(in.origin.position), r * t * r.transpose()});
   }
   if (parts.empty())
-    throw ConfigError(file + ": no link has an <inertial>: the aircraft has no mass");
+    throw ConfigError(robot + "no link has an <inertial>: the aircraft has no mass (give the "
+                              "base link an <inertial> with <mass> and <inertia>)");
   for (const Part& q : parts) {
     out.mass += q.m;
     out.cg += q.m * q.p;

@@ -41,6 +41,7 @@ struct AircraftDescription {
   std::string file;            ///< path of the description file
   std::string frame = "FRD";   ///< body axes the file is written in (FRD or FLU)
   std::string base_link;
+  SourceLocation robot_where;  ///< the <robot> element
   RigidBodyConfig body;        ///< lumped mass, inertia about the CG (FRD), drag, clamp
   Eigen::Vector3d cg = Eigen::Vector3d::Zero();  ///< CG in the base link frame, FRD [m]
   SourceLocation body_where;
