@@ -127,7 +127,7 @@ DiskRotor::DiskRotor(DiskRotorConfig config) : Block(config.name), config_(std::
   ref_body_ = num_refs();
   for (const char* s : {"u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "z"})
     DeclareRef(c.body + "." + s);
-  if (c.flap == FlapModel::kHinged) {
+  if (c.flap == FlapModel::kHinged && c.body_accelerations) {
     ref_body_dot_ = num_refs();
     for (const char* s : {"p", "q", "r"}) DeclareRef(c.body + "." + s, RefKind::kDerivative);
   }

@@ -119,7 +119,9 @@ void Aircraft::Finalize() {
               i};
         if (ref.kind == RefKind::kDerivative && !is_differential(i))
           throw ConfigError("block '" + blk.name() + "' reads the derivative of '" + ref.name +
-                            "', which is an algebraic state and has none");
+                            "', which is an algebraic state and has none (a body clamped on a "
+                            "test stand has algebraic states: a hinged rotor on it must not read "
+                            "body accelerations, DiskRotorConfig::body_accelerations = false)");
       } else if (int j = Lookup(input_index_, ref.name); j >= 0) {
         rr = {RefSource::kInput, j};
       } else if (int k = Lookup(param_index_, ref.name); k >= 0) {

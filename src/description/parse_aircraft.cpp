@@ -687,11 +687,15 @@ std::unique_ptr<Aircraft> BuildAircraft(const AircraftDescription& d) {
     ac->Add(std::make_unique<RigidBody>(d.body));
     return 0;
   });
-  for (const auto& r : d.rotors)
+  for (const auto& r : d.rotors) {
+    DiskRotorConfig config = r.config;
+    // On a test stand the body's states are fixed: no accelerations to read.
+    if (d.body.clamped) config.body_accelerations = false;
     located(r.where, [&] {
-      ac->Add(std::make_unique<DiskRotor>(r.config));
+      ac->Add(std::make_unique<DiskRotor>(config));
       return 0;
     });
+  }
   for (const auto& in : d.inputs) ac->AddInput(in);
   if (d.has_mixer)
     located(d.mixer_where, [&] {

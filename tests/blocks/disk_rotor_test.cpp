@@ -29,6 +29,8 @@
 #include <Eigen/Dense>
 
 #include "colibri/blocks/disk_rotor.hpp"
+#include "colibri/colibri.hpp"
+#include "colibri/testing/block_harness.hpp"
 #include "colibri/core/environment.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/core/rotation.hpp"
@@ -888,6 +890,61 @@ TEST(DiskRotorOutputs, DerivedOutputsAreConsistentWithStates) {
   const double cq = s * (a / 2 * (lam * (cfg.theta0 / 3 + cfg.twist / 4) - lam * lam / 2) +
                          cfg.drag0 / 8);
   EXPECT_NEAR(h.Output("rotor.cp"), cq, 1e-12 * cq);
+}
+
+}  // namespace
+
+namespace {
+
+// A hinged rotor on a test stand (clamped body, whose states are algebraic):
+// with body_accelerations = false it assembles and trims; the stand's body
+// does not move, so its angular accelerations are zero and nothing is lost.
+TEST(DiskRotorStand, HingedRotorOnAClampedBodyTrims) {
+  colibri::DiskRotorConfig r;
+  r.name = "rotor";
+  r.speed = colibri::SpeedSource::Constant(600.0);
+  r.radius = 0.127;
+  r.chord = 0.02;
+  r.theta0 = 0.3;
+  r.twist = -0.2;
+  r.flap = colibri::FlapModel::kHinged;
+  r.flap_inertia = 6e-6;
+  r.flap_stiffness = 0.5;
+  colibri::RigidBodyConfig b;
+  b.mass = 1.0;
+  b.inertia = Eigen::Matrix3d::Identity() * 0.01;
+  b.clamped = true;
+  b.load_sources = {"rotor"};
+  {
+    colibri::Aircraft bad;
+    bad.Add(std::make_unique<colibri::RigidBody>(b));
+    bad.Add(std::make_unique<colibri::DiskRotor>(r));
+    EXPECT_THROW(bad.Finalize(), colibri::ConfigError);  // reads d/dt of an algebraic state
+  }
+  r.body_accelerations = false;
+  colibri::Aircraft ac;
+  ac.Add(std::make_unique<colibri::RigidBody>(b));
+  ac.Add(std::make_unique<colibri::DiskRotor>(r));
+  ac.Finalize();
+  const colibri::TrimResult t = colibri::Trim(ac, colibri::TrimSpec{});
+  EXPECT_TRUE(t.converged);
+  // Hover coning is positive (thrust lifts the blade against the spring and
+  // centrifugal stiffening); the stand holds the body: thrust up, Fz = −T.
+  EXPECT_GT(t.op.x[ac.StateIndex("rotor.beta0")], 0.0);
+  EXPECT_NEAR(t.op.x[ac.StateIndex("rotor.Fz")], -t.op.x[ac.StateIndex("rotor.thrust")], 1e-9);
+}
+
+// Outputs refuse a speed below the minimum, as the residual does.
+TEST(DiskRotorOutputs, RefuseSpeedBelowMinimum) {
+  colibri::DiskRotorConfig r;
+  r.name = "rotor";
+  r.speed = colibri::SpeedSource::Control("rotor.omega_squared", 600.0, true);
+  r.radius = 0.127;
+  r.chord = 0.02;
+  const colibri::DiskRotor rotor(r);
+  colibri::testing::BlockHarness h(rotor);
+  h.SetRef("rotor.omega_squared", -1.0);
+  EXPECT_THROW(h.Outputs(), colibri::ModelError);
 }
 
 }  // namespace

@@ -1657,16 +1657,21 @@ TEST_F(BuildErrors, RotorConfigurationRefusedByTheBlock) {
                             "<colibri:rotor name='r1'>", "radial_points must be in [1, 64]");
 }
 
-TEST_F(BuildErrors, HingedRotorOnATestStand) {
-  // A hinged rotor reads the body's angular accelerations, which a clamped
-  // body (all rows algebraic) does not have.
+TEST_F(BuildErrors, HingedRotorOnATestStandReadsNoBodyAccelerations) {
+  // A hinged rotor's flap equation reads the body's angular accelerations; a
+  // clamped body (all rows algebraic) has none, and needs none: it does not
+  // move. The builder tells such rotors not to read them, so the stand builds
+  // and trims (this used to be an error at build).
   const std::string xml = Replace(kBase, "sense=\"ccw\">", R"(sense="ccw" flap="hinged">
     <colibri:param name="flap_inertia" value="6e-6" unit="kg*m^2"/>)");
   const std::string path = Write("a.urdf", xml);
-  const std::string at = At(path, xml, "<colibri:rotor");
-  EXPECT_NO_THROW(ParseAircraftFile(path));
-  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(),
-                            "<colibri:rotor name='r1'>", "derivative of 'body.p'");
+  const colibri::AircraftDescription d = ParseAircraftFile(path);
+  ASSERT_TRUE(d.body.clamped);
+  auto ac = colibri::BuildAircraft(d);
+  const colibri::Block* rotor = ac->FindBlock("r1");
+  ASSERT_NE(rotor, nullptr);
+  for (const auto& ref : rotor->refs()) EXPECT_NE(ref.kind, colibri::RefKind::kDerivative) << ref.name;
+  EXPECT_TRUE(colibri::Trim(*ac, colibri::TrimSpec{}).converged);
 }
 
 TEST_F(BuildErrors, SasFeedbackOfAStateThatDoesNotExist) {

@@ -39,7 +39,7 @@
 /// |                  | Fx Fy Fz [N] (body), Mx My Mz [N m] (body, about the CG)       |
 /// | params           | omega (constant speed), theta0 theta1c theta1s (when not mixed) |
 /// | reads            | body u v w p q r phi theta psi z, (d/dt p q r), Ω source, mixed pitch |
-/// | outputs          | omega, rpm, power, ct, cp, ct_over_sigma, mu, lambda            |
+/// | outputs          | omega, rpm, power, ct, cp, ct_over_sigma, lambda_i              |
 
 #include <string>
 
@@ -77,6 +77,10 @@ struct DiskRotorConfig {
   double flap_inertia = 0.0;    ///< kg m², per blade about the hinge (hinged)
   double flap_stiffness = 0.0;  ///< N m/rad, root spring (hinged)
   double precone = 0.0;         ///< rad
+  /// A hinged rotor's flap equation reads the body's angular accelerations
+  /// (d/dt of p, q, r). On a clamped body (test stand) those states are
+  /// algebraic and fixed, with no derivative: set false there (ω̇ = 0).
+  bool body_accelerations = true;
 
   int radial_points = 8;
   int azimuth_points = 24;
@@ -109,6 +113,9 @@ class DiskRotor final : public Block {
   };
   template <typename T>
   Loads<T> CalcLoads(const EvalContext& ctx, const LocalView<T>& in) const;
+  /// Rotor speed from its source, refusing speeds below the minimum.
+  template <typename T>
+  T Speed(const LocalView<T>& in) const;
 
   COLIBRI_AUTODIFF_BLOCK()
 

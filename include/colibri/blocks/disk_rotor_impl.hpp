@@ -10,14 +10,9 @@
 namespace colibri {
 
 template <typename T>
-DiskRotor::Loads<T> DiskRotor::CalcLoads(const EvalContext& ctx, const LocalView<T>& in) const {
-  using std::atan2;
-  using std::cos;
-  using std::sin;
+T DiskRotor::Speed(const LocalView<T>& in) const {
   using std::sqrt;
   const DiskRotorConfig& c = config_;
-  Loads<T> out;
-
   // Rotor speed by its mode (SPEC §3); refuse speeds below the stated minimum.
   T omega;
   if (c.speed.mode == SpeedMode::kConstant) {
@@ -35,6 +30,19 @@ DiskRotor::Loads<T> DiskRotor::CalcLoads(const EvalContext& ctx, const LocalView
   if (!(ValueOf(omega) >= c.omega_min))
     throw ModelError(name() + ": rotor speed " + std::to_string(ValueOf(omega)) +
                      " rad/s is below the minimum " + std::to_string(c.omega_min) + " rad/s");
+  return omega;
+}
+
+template <typename T>
+DiskRotor::Loads<T> DiskRotor::CalcLoads(const EvalContext& ctx, const LocalView<T>& in) const {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const DiskRotorConfig& c = config_;
+  Loads<T> out;
+
+  const T omega = Speed(in);
   const T omega_dot = ref_omega_dot_ >= 0 ? in.ref(ref_omega_dot_) : T(0);
   T th[3];
   for (int k = 0; k < 3; ++k) th[k] = p_theta_[k] >= 0 ? in.p(p_theta_[k]) : in.ref(ref_theta_[k]);
@@ -184,16 +192,8 @@ void DiskRotor::Residual(const EvalContext& ctx, const LocalView<T>& in, T* r) c
 
 template <typename T>
 void DiskRotor::Outputs(const EvalContext& ctx, const LocalView<T>& in, T* y) const {
-  using std::sqrt;
   const DiskRotorConfig& c = config_;
-  T omega;
-  if (c.speed.mode == SpeedMode::kConstant) {
-    omega = in.p(p_omega_);
-  } else if (c.speed.squared) {
-    omega = sqrt(in.ref(ref_omega_));
-  } else {
-    omega = in.ref(ref_omega_);
-  }
+  const T omega = Speed(in);
   const T rho = ctx.env->Density(in.ref(ref_body_ + 9));
   const T tip = omega * c.radius;
   const T area_ref = rho * (M_PI * c.radius * c.radius) * tip * tip;

@@ -30,7 +30,7 @@
 /// trimmed and simulated on a hover stand.
 ///
 /// | owns (12)  | body.u v w [m/s], p q r [rad/s], phi theta psi [rad], x y z [m] |
-/// | reads      | <source>.Fx Fy Fz Mz My Mz for each load source                  |
+/// | reads      | <source>.Fx Fy Fz Mx My Mz for each load source                  |
 /// | outputs    | airspeed, alpha, sideslip, climb_rate, ax ay az (specific force) |
 
 #include <array>
