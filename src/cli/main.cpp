@@ -56,7 +56,8 @@ struct Args {
   double duration = 10.0, rate = 100.0;
   std::vector<std::string> outputs;
   std::string initial;  ///< simulate from this trim.json instead of a new trim
-  bool effector_inputs = false, bare = false;
+  bool effector_inputs = false, bare = false, drop_neutral = false;
+  std::vector<std::string> drop;  ///< neutral states to leave out of the linear model
   bool help = false;
 };
 
@@ -139,6 +140,8 @@ Args Parse(int argc, char** argv) {
       else if (k == "effectors") a.effector_inputs = true;
       else throw ConfigError("option --inputs: expected 'pilot' or 'effectors', got '" + k + "'");
     } else if (o == "--bare") a.bare = true;
+    else if (o == "--drop") a.drop.push_back(value());
+    else if (o == "--drop-neutral") a.drop_neutral = true;
     else if (!o.empty() && o[0] == '-') throw ConfigError("unknown option '" + o + "' (see 'colibri " + a.command + " --help')");
     else if (a.file.empty()) a.file = o;
     else throw ConfigError("unexpected argument '" + o + "' (one aircraft file only)");
@@ -173,7 +176,10 @@ void Help(const std::string& command) {
                 "DIR/linear_model.json (A, B, C, D, eigenvalues).\n\n"
                 "  --inputs pilot|effectors   inputs of the model (default pilot)\n"
                 "  --output NAME         an output row: any state or derived output (repeatable)\n"
-                "  --bare                bare airframe (SAS disengaged)\n\n%s", kTrimOptions);
+                "  --bare                bare airframe (SAS disengaged)\n"
+                "  --drop STATE          leave out a neutral state (position, heading, azimuth;\n"
+                "                        one nothing depends on; repeatable)\n"
+                "  --drop-neutral        leave out every neutral state\n\n%s", kTrimOptions);
   } else if (command == "info") {
     std::printf("usage: colibri info AIRCRAFT.urdf\n\nLists blocks, states, inputs, effectors, outputs and couplings,\n"
                 "and the trim problem of the default flight condition.\n");
@@ -312,6 +318,8 @@ int Run(Args& a) {
                                   : colibri::LinearizeOptions::Inputs::kPilot;
     lo.outputs = a.outputs;
     lo.bare_airframe = a.bare;
+    lo.drop_states = a.drop;
+    lo.drop_neutral = a.drop_neutral;
     const colibri::LinearModel lm = colibri::Linearize(*ac, t.op, lo);
     colibri::WriteLinearModelJson(*ac, lm, OutFile(a, "linear_model.json"));
     std::printf("linear model: %zu states, %zu inputs, %zu outputs (%s)\n", lm.states.size(),

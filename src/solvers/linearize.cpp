@@ -158,6 +158,58 @@ LinearModel Linearize(const Aircraft& ac, const OperatingPoint& op_in,
       lm.D(k, c) += options.inputs == LinearizeOptions::Inputs::kPilot ? h.du(o, c)
                                                                        : h.dx(o, eff[c]);
   }
+  // Neutral states: a set S that no kept state and no output depends on
+  // (A[K, S] = 0, C[:, S] = 0). Removing S leaves every other entry exact.
+  if (options.drop_neutral || !options.drop_states.empty()) {
+    std::vector<char> drop(nd, 0);
+    for (const auto& s : options.drop_states) {
+      auto it = std::find(lm.states.begin(), lm.states.end(), s);
+      if (it == lm.states.end())
+        throw ConfigError("Linearize: cannot drop '" + s + "': it is not a differential state");
+      drop[it - lm.states.begin()] = 1;
+    }
+    auto feeds_kept = [&](int c) {  // kept states (other than c) or outputs depend on c
+      for (int r = 0; r < nd; ++r)
+        if (r != c && !drop[r] && lm.A(r, c) != 0.0) return true;
+      return lm.C.rows() > 0 && lm.C.col(c).cwiseAbs().maxCoeff() != 0.0;
+    };
+    if (options.drop_neutral)  // grow S: a state only S depends on joins it
+      for (bool grew = true; grew;) {
+        grew = false;
+        for (int c = 0; c < nd; ++c)
+          if (!drop[c] && !feeds_kept(c)) drop[c] = 1, grew = true;
+      }
+    for (int c = 0; c < nd; ++c) {
+      if (!drop[c] || !feeds_kept(c)) continue;
+      std::ostringstream os;
+      os << "Linearize: cannot drop '" << lm.states[c] << "': it is not neutral (";
+      for (int r = 0; r < nd; ++r)
+        if (r != c && !drop[r] && lm.A(r, c) != 0.0) os << "d/dt " << lm.states[r] << ' ';
+      for (long r = 0; r < lm.C.rows(); ++r)
+        if (lm.C(r, c) != 0.0) os << "output " << lm.outputs[r] << ' ';
+      os << "depends on it; drop those too if they are neutral)";
+      throw ConfigError(os.str());
+    }
+    std::vector<int> keep;
+    for (int c = 0; c < nd; ++c)
+      if (!drop[c]) keep.push_back(c);
+    const int nk = static_cast<int>(keep.size());
+    Eigen::MatrixXd a(nk, nk), b(nk, lm.B.cols()), c(lm.C.rows(), nk);
+    std::vector<std::string> names;
+    Eigen::VectorXd sc(nk);
+    for (int i = 0; i < nk; ++i) {
+      for (int j = 0; j < nk; ++j) a(i, j) = lm.A(keep[i], keep[j]);
+      b.row(i) = lm.B.row(keep[i]);
+      c.col(i) = lm.C.col(keep[i]);
+      names.push_back(lm.states[keep[i]]);
+      sc[i] = scales[keep[i]];
+    }
+    lm.A = a;
+    lm.B = b;
+    lm.C = c;
+    lm.states = names;
+    scales = sc;
+  }
   lm.modes = ComputeModes(lm.A, lm.states, scales);
   return lm;
 }

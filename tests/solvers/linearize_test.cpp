@@ -663,3 +663,55 @@ TEST(LinearizeIndex, AlgebraicStateMissingFromItsRowIsRejected) {
 }
 
 }  // namespace
+
+namespace {
+
+// Neutral states (SPEC §6.3 "options drop the neutral ψ states"): in hover the
+// horizontal position x, y and the heading ψ feed no other state's derivative
+// (ψ feeds only ẋ and ẏ) and no output, so leaving the three out changes no
+// other entry of A or B.
+TEST(LinearizeNeutral, DroppingNeutralStatesKeepsTheRestExact) {
+  auto ac = quadrotor::Build();
+  const colibri::TrimResult t = colibri::Trim(*ac, colibri::TrimSpec{});
+  const colibri::LinearModel full = colibri::Linearize(*ac, t.op);
+  colibri::LinearizeOptions o;
+  o.drop_states = {"body.x", "body.y", "body.psi"};
+  const colibri::LinearModel part = colibri::Linearize(*ac, t.op, o);
+  ASSERT_EQ(part.states.size(), full.states.size() - 3);
+  for (size_t i = 0; i < part.states.size(); ++i) {
+    const size_t fi = std::find(full.states.begin(), full.states.end(), part.states[i]) - full.states.begin();
+    EXPECT_EQ(part.B.row(static_cast<long>(i)), full.B.row(static_cast<long>(fi)));
+    for (size_t j = 0; j < part.states.size(); ++j) {
+      const size_t fj = std::find(full.states.begin(), full.states.end(), part.states[j]) - full.states.begin();
+      EXPECT_EQ(part.A(static_cast<long>(i), static_cast<long>(j)),
+                full.A(static_cast<long>(fi), static_cast<long>(fj)));
+    }
+  }
+  // --drop-neutral finds x, y and ψ (the body.z column is not zero: density
+  // falls with altitude, so thrust and hence ẇ depend on z).
+  o.drop_states.clear();
+  o.drop_neutral = true;
+  const colibri::LinearModel n = colibri::Linearize(*ac, t.op, o);
+  EXPECT_EQ(n.states.size(), full.states.size() - 3);
+  for (const char* s : {"body.x", "body.y", "body.psi"})
+    EXPECT_EQ(std::find(n.states.begin(), n.states.end(), s), n.states.end()) << s;
+  // A state something depends on cannot be dropped; the message says what.
+  o.drop_neutral = false;
+  o.drop_states = {"body.theta"};
+  COLIBRI_EXPECT_THROW_WITH(colibri::Linearize(*ac, t.op, o), colibri::ConfigError,
+                            "cannot drop 'body.theta'", "not neutral", "d/dt body.u");
+  o.drop_states = {"body.psi"};  // x and y still depend on the heading
+  COLIBRI_EXPECT_THROW_WITH(colibri::Linearize(*ac, t.op, o), colibri::ConfigError,
+                            "cannot drop 'body.psi'", "d/dt body.x");
+  // An output on a state makes it non-neutral.
+  o.drop_states = {"body.x", "body.y", "body.psi"};
+  o.outputs = {"body.x"};
+  COLIBRI_EXPECT_THROW_WITH(colibri::Linearize(*ac, t.op, o), colibri::ConfigError,
+                            "cannot drop 'body.x'", "output body.x");
+  o.outputs.clear();
+  o.drop_states = {"rotor1.thrust"};
+  COLIBRI_EXPECT_THROW_WITH(colibri::Linearize(*ac, t.op, o), colibri::ConfigError,
+                            "not a differential state");
+}
+
+}  // namespace

@@ -30,6 +30,13 @@ struct LinearizeOptions {
   std::vector<std::string> outputs;
   /// Disengage every SAS (the returned model's `op` then has `<sas>.engage` = 0).
   bool bare_airframe = false;
+  /// Neutral states to leave out of the model: states no derivative and no
+  /// output depends on (a zero column of A and C), such as position, heading
+  /// or a rotor's azimuth clock. Asking to drop a state that something depends
+  /// on is an error naming what does.
+  std::vector<std::string> drop_states;
+  /// Leave out every neutral state (zero column of A and C).
+  bool drop_neutral = false;
 };
 
 struct Mode {
