@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -207,7 +208,10 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
   std::string ic_note;  // how far a continuation across an input jump got
   auto fail = [&](double t, int flag) {
     std::ostringstream os;
-    os << "time marching failed at t = " << t << " s (" << IDAGetReturnFlagName(flag) << ")";
+    // IDAGetReturnFlagName returns a malloc'd string that the caller frees.
+    char* flag_name = IDAGetReturnFlagName(flag);
+    os << "time marching failed at t = " << t << " s (" << (flag_name ? flag_name : "?") << ")";
+    std::free(flag_name);
     if (!d.ida_message.empty()) os << ": " << d.ida_message;
     if (!d.model_error.empty()) os << "; last model error: " << d.model_error;
     if (!ic_note.empty()) os << "; " << ic_note;
