@@ -14,6 +14,7 @@ option(BUILD_SHARED_LIBS "Build colibri as a shared library" ON)
 option(COLIBRI_BUILD_TESTS "Build the unit and verification tests" ON)
 option(COLIBRI_BUILD_EXAMPLES "Build the example programs" ON)
 option(COLIBRI_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(COLIBRI_BUILD_PLUGINS "Build the propulsion plugins shipped with colibri" ON)
 option(COLIBRI_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI)" OFF)
 option(COLIBRI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -27,7 +28,15 @@ find_package(SUNDIALS 6.4 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
 
+include(GNUInstallDirs)
+# Where this build writes its plugins (the loader searches it too).
+set(COLIBRI_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/lib/colibri/plugins")
+set(COLIBRI_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_FULL_LIBDIR}/colibri/plugins")
+
 add_subdirectory(src)
+if(COLIBRI_BUILD_PLUGINS)
+  add_subdirectory(plugins)
+endif()
 
 if(COLIBRI_BUILD_EXAMPLES)
   add_subdirectory(examples)

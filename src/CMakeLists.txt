@@ -15,6 +15,8 @@ add_library(colibri
   description/units.cpp
   description/urdf_reader.cpp
   description/parse_aircraft.cpp
+  propulsion/propulsion_model.cpp
+  plugin/plugin_loader.cpp
 )
 add_library(colibri::colibri ALIAS colibri)
 set_target_properties(colibri PROPERTIES VERSION ${PROJECT_VERSION}
@@ -28,11 +30,13 @@ target_link_libraries(colibri
   PRIVATE colibri_warnings
           SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          ${urdfdom_LIBRARIES} tinyxml2::tinyxml2)
+          ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+target_compile_definitions(colibri PRIVATE
+  COLIBRI_PLUGIN_BUILD_DIR="${COLIBRI_PLUGIN_BUILD_DIR}"
+  COLIBRI_PLUGIN_INSTALL_DIR="${COLIBRI_PLUGIN_INSTALL_DIR}")
 target_include_directories(colibri PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 # ---- installation ------------------------------------------------------------
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS colibri EXPORT colibriTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -48,6 +52,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/colibriConfigVersion.cmak
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/colibriConfig.cmake
               ${PROJECT_BINARY_DIR}/colibriConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/colibriPluginHelpers.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colibri)
 
 # ---- the command-line tool ---------------------------------------------------

@@ -16,6 +16,8 @@
 #include "colibri/description/aircraft_description.hpp"
 #include "colibri/description/units.hpp"
 #include "colibri/io/results.hpp"
+#include "colibri/plugin/plugin_loader.hpp"
+#include "colibri/propulsion/propulsion_model.hpp"
 #include "colibri/solvers/input_signal.hpp"
 #include "colibri/solvers/linearize.hpp"
 #include "colibri/solvers/simulate.hpp"

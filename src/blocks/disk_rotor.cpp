@@ -138,6 +138,7 @@ DiskRotor::DiskRotor(DiskRotorConfig config) : Block(config.name), config_(std::
   }
   for (int k = 0; k < 3; ++k)
     if (!eff[k]->empty()) ref_theta_[k] = DeclareRef(*eff[k]);
+  if (!c.drive_inertia_param.empty()) ref_drive_inertia_ = DeclareRef(c.drive_inertia_param);
 
   DeclareOutput({n + ".omega", "rad/s", "rotor speed"});
   DeclareOutput({n + ".rpm", "rpm", "rotor speed"});

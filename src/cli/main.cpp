@@ -26,6 +26,7 @@ commands:
   simulate    time response from the trim to pilot inputs; writes DIR/time_history.csv
   linearize   linear model about the trim; writes DIR/linear_model.json
   info        list blocks, states, inputs, effectors, outputs and couplings
+  plugins     list the propulsion plugins found, where, and their parameters
 
 'colibri COMMAND --help' lists the options of a command.
 )";
@@ -88,7 +89,7 @@ Args Parse(int argc, char** argv) {
     return a;
   }
   if (a.command != "trim" && a.command != "simulate" && a.command != "linearize" &&
-      a.command != "info")
+      a.command != "info" && a.command != "plugins")
     throw ConfigError("unknown command '" + a.command + "'\n" + std::string(kUsage));
   for (size_t i = 1; i < v.size(); ++i) {
     const std::string& o = v[i];
@@ -146,7 +147,7 @@ Args Parse(int argc, char** argv) {
     else if (a.file.empty()) a.file = o;
     else throw ConfigError("unexpected argument '" + o + "' (one aircraft file only)");
   }
-  if (!a.help && a.file.empty()) throw ConfigError("no aircraft file given (colibri " + a.command + " AIRCRAFT.urdf)");
+  if (!a.help && a.file.empty() && a.command != "plugins") throw ConfigError("no aircraft file given (colibri " + a.command + " AIRCRAFT.urdf)");
   if (!(a.duration > 0.0)) throw ConfigError("option --duration must be > 0 s");
   if (!(a.rate > 0.0)) throw ConfigError("option --rate must be > 0 Hz");
   return a;
@@ -180,6 +181,10 @@ void Help(const std::string& command) {
                 "  --drop STATE          leave out a neutral state (position, heading, azimuth;\n"
                 "                        one nothing depends on; repeatable)\n"
                 "  --drop-neutral        leave out every neutral state\n\n%s", kTrimOptions);
+  } else if (command == "plugins") {
+    std::printf("usage: colibri plugins [AIRCRAFT.urdf]\n\nLists the folders searched for propulsion plugins (COLIBRI_PLUGIN_PATH, the\n"
+                "aircraft file's folder if given, the installed and build plugin folders), the\n"
+                "models found with their parameters, and libraries that could not be used.\n");
   } else if (command == "info") {
     std::printf("usage: colibri info AIRCRAFT.urdf\n\nLists blocks, states, inputs, effectors, outputs and couplings,\n"
                 "and the trim problem of the default flight condition.\n");
@@ -268,6 +273,25 @@ colibri::TrimResult DoTrim(const colibri::Aircraft& ac, const colibri::AircraftD
 int Run(Args& a) {
   if (a.help) {
     Help(a.command);
+    return 0;
+  }
+  if (a.command == "plugins") {
+    const std::string dir =
+        a.file.empty() ? "" : std::filesystem::path(a.file).parent_path().string();
+    const colibri::PluginRegistry reg(
+        colibri::PluginRegistry::DefaultSearchPath(dir.empty() && !a.file.empty() ? "." : dir));
+    std::printf("search path:\n");
+    for (const auto& p : reg.search_path()) std::printf("  %s\n", p.c_str());
+    const auto models = reg.Models();
+    std::printf("models (%zu):\n", models.size());
+    for (const auto& m : models) {
+      std::printf("  %s  (%s %s, %s)\n    %s\n", m.name.c_str(), m.library_name.c_str(),
+                  m.version.c_str(), m.library.c_str(), m.description.c_str());
+      for (const auto& p : m.params)
+        std::printf("    %-12s [%s] %s%s\n", p.name, colibri::SiUnit(p.dimension).c_str(),
+                    p.description, p.required ? " (required)" : "");
+    }
+    for (const auto& p : reg.problems()) std::printf("could not use: %s\n", p.c_str());
     return 0;
   }
   const colibri::AircraftDescription d = colibri::ParseAircraftFile(a.file);

@@ -46,8 +46,12 @@ void Aircraft::RequireFinalized(const char* what) const {
 }
 
 void Aircraft::AddBlock(std::unique_ptr<Block> block) {
-  if (finalized_) throw ConfigError("cannot add block '" + block->name() + "' after Finalize()");
+  AddBlock(BlockPtr(block.release(), BlockDeleter{}));
+}
+
+void Aircraft::AddBlock(BlockPtr block) {
   if (!block) throw ConfigError("AddBlock: null block");
+  if (finalized_) throw ConfigError("cannot add block '" + block->name() + "' after Finalize()");
   for (const auto& b : blocks_)
     if (b->name() == block->name())
       throw ConfigError("two blocks are named '" + block->name() + "'");

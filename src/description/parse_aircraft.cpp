@@ -347,7 +347,7 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
   const Context* spc = &c;
   if (!sp && comp) sp = comp->FirstChildElement("colibri:speed"), spc = &cc;
   if (!sp) Fail(c, e, "missing required element <colibri:speed mode=\"constant|control\">");
-  CheckAttributes(*spc, sp, {"mode", "effector", "squared"});
+  CheckAttributes(*spc, sp, {"mode", "effector", "squared", "propulsion"});
   CheckChildren(*spc, sp, {"colibri:param"});
   const auto sparams = ReadParams(*spc, sp, SpeedTable());
   const double omega = Get(sparams, SpeedTable(), "omega");
@@ -363,9 +363,13 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
                                               r.name + (squared ? ".omega_squared" : ".omega"));
     r.speed = SpeedSource::Control(eff, omega, squared);
   } else if (mode == "state") {
-    Fail(*spc, sp, "speed mode 'state' needs a propulsion model, which this version cannot load yet (accepted: constant, control)");
+    if (sp->Attribute("effector") || squared)
+      Fail(*spc, sp, "a rotor whose speed is a propulsion state takes no effector (the mixer drives the propulsion input)");
+    const std::string motor = RequireAttribute(*spc, sp, "propulsion");
+    r.speed = SpeedSource::State(motor + ".omega", omega);
+    r.drive_inertia_param = motor + ".drive_inertia";
   } else {
-    Fail(*spc, sp, "speed mode '" + mode + "' is not known (accepted: constant, control)");
+    Fail(*spc, sp, "speed mode '" + mode + "' is not known (accepted: constant, control, state)");
   }
   // Mixed pitch: <colibri:controls theta0="effector" theta1c=... theta1s=.../>
   // Like <colibri:speed>, the instance's element replaces the component's.
@@ -423,8 +427,8 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
     lines["joint:" + OptionalAttribute(j, "name")] = j->GetLineNum();
 
   // Which colibri elements exist; unknown ones are errors.
-  const std::vector<std::string> top = {"colibri:aircraft", "colibri:rotor", "colibri:mixer",
-                                        "colibri:sas"};
+  const std::vector<std::string> top = {"colibri:aircraft", "colibri:rotor",
+                                        "colibri:propulsion", "colibri:mixer", "colibri:sas"};
   for (const XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string n = e->Name();
     if (n.rfind(kPrefix, 0) != 0) continue;
@@ -536,8 +540,61 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
     d.rotors.push_back(std::move(rd));
   }
 
+  // Propulsion models (plugins): one per rotor in speed mode 'state'. Their
+  // parameters' units come from the plugin's own parameter table.
+  std::set<std::string> propulsion_inputs;
+  for (const XMLElement* e = robot->FirstChildElement("colibri:propulsion"); e;
+       e = e->NextSiblingElement("colibri:propulsion")) {
+    CheckAttributes(c, e, {"name", "rotor", "model", "input"});
+    CheckChildren(c, e, {"colibri:param"});
+    if (!d.plugins)
+      d.plugins = std::make_shared<PluginRegistry>(
+          PluginRegistry::DefaultSearchPath(c.dir.empty() ? "." : c.dir.string()));
+    PropulsionDescription pd;
+    pd.where = Locate(c, e);
+    PropulsionConfig& pc = pd.config;
+    pc.name = RequireAttribute(c, e, "name");
+    if (!names.insert(pc.name).second) Fail(c, e, "the name '" + pc.name + "' is used twice");
+    pd.model = RequireAttribute(c, e, "model");
+    PluginModelInfo info;
+    try {
+      info = d.plugins->Find(pd.model);
+    } catch (const ConfigError& err) {
+      Fail(c, e, err.what());
+    }
+    std::vector<ParamSpecXml> table;
+    for (const auto& ps : info.params)
+      table.push_back({ps.name, ps.dimension, ps.required, ps.default_value});
+    for (const auto& [k, v] : ReadParams(c, e, table)) pc.params[k] = v.si;
+    pc.rotor = RequireAttribute(c, e, "rotor");
+    const RotorDescription* driven = nullptr;
+    for (const auto& rd : d.rotors)
+      if (rd.config.name == pc.rotor) driven = &rd;
+    if (!driven) Fail(c, e, "rotor '" + pc.rotor + "' is not a <colibri:rotor> of this file");
+    if (driven->config.speed.mode != SpeedMode::kState ||
+        driven->config.speed.signal != pc.name + ".omega")
+      Fail(c, e, "rotor '" + pc.rotor + "' must declare <colibri:speed mode=\"state\" propulsion=\"" +
+                     pc.name + "\"> to be driven by it");
+    pc.rotor_inertia = driven->config.rotor_inertia;
+    pc.omega_nominal = driven->config.speed.omega;
+    pc.input = OptionalAttribute(e, "input", pc.name + ".voltage");
+    pc.where = pd.where.ToString();
+    propulsion_inputs.insert(pc.input);
+    d.propulsion.push_back(std::move(pd));
+  }
+  for (const auto& rd : d.rotors) {
+    if (rd.config.speed.mode != SpeedMode::kState) continue;
+    const std::string motor = rd.config.speed.signal.substr(0, rd.config.speed.signal.size() - 6);
+    bool found = false;
+    for (const auto& pd : d.propulsion) found |= pd.config.name == motor;
+    if (!found)
+      throw ConfigError(rd.where.ToString() + ": speed mode 'state' names the propulsion model '" +
+                        motor + "', but the file has no <colibri:propulsion name=\"" + motor + "\">");
+  }
+
   // Effectors the blocks read, for checking the mixer.
   std::map<std::string, std::string> readers;  // effector -> unit
+  for (const auto& in : propulsion_inputs) readers[in] = "V";
   for (const auto& rd : d.rotors) {
     const DiskRotorConfig& r = rd.config;
     if (r.speed.mode == SpeedMode::kControl)
@@ -582,6 +639,7 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
       }
       const Dimension dim = rd->second == "rad/s" ? Dimension::kAngularVelocity
                             : rd->second == "rad" ? Dimension::kAngle
+                            : rd->second == "V"   ? Dimension::kVoltage
                                                   : Dimension::kNone;
       const std::string unit = OptionalAttribute(ef, "unit");
       auto si = [&](double v, const char* what) {
@@ -618,7 +676,7 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
     }
     for (const auto& [k, u] : readers) {
       (void)u;
-      if (!seen.count(k))
+      if (!seen.count(k) && !propulsion_inputs.count(k))
         Fail(c, mx, "no <colibri:effector> drives '" + k + "', which a rotor reads");
     }
     d.mixer.signals = inputs;
@@ -637,6 +695,17 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
                         "with an <colibri:effector name=\"" + read +
                         "\">, or use <colibri:speed mode=\"constant\"> and fixed pitch)");
     }
+  }
+
+  // Propulsion inputs that no mixer row drives are inputs of the aircraft
+  // (set by a trim, a signal or the user), in volts.
+  for (const auto& in : propulsion_inputs) {
+    bool mixed = false;
+    for (const auto& e : d.mixer.effectors) mixed |= e.name == in;
+    if (mixed) continue;
+    if (!names.insert(in).second)
+      throw ConfigError(path + ": the propulsion input '" + in + "' clashes with another name");
+    d.inputs.push_back({in, "V", 0.0, "propulsion input"});
   }
 
   if (const XMLElement* s = robot->FirstChildElement("colibri:sas")) {
@@ -696,6 +765,12 @@ std::unique_ptr<Aircraft> BuildAircraft(const AircraftDescription& d) {
       return 0;
     });
   }
+  for (const auto& pd : d.propulsion)
+    located(pd.where, [&] {
+      if (!d.plugins) throw ConfigError("no plugin registry for the propulsion models");
+      ac->AddBlock(d.plugins->Create(pd.model, pd.config));
+      return 0;
+    });
   for (const auto& in : d.inputs) ac->AddInput(in);
   if (d.has_mixer)
     located(d.mixer_where, [&] {

@@ -39,6 +39,13 @@ const std::vector<Unit>& Table(Dimension d) {
   static const std::vector<Unit> dtemp = {{"K", 1.0}, {"degC", 1.0}};
   static const std::vector<Unit> dens = {{"kg/m^3", 1.0}, {"slug/ft^3", kSlug / (kFt * kFt * kFt)}};
   static const std::vector<Unit> time = {{"s", 1.0}, {"ms", 1e-3}};
+  static const std::vector<Unit> volt = {{"V", 1.0}, {"mV", 1e-3}};
+  static const std::vector<Unit> amp = {{"A", 1.0}, {"mA", 1e-3}};
+  static const std::vector<Unit> ohm = {{"ohm", 1.0}, {"mohm", 1e-3}};
+  static const std::vector<Unit> henry = {{"H", 1.0}, {"mH", 1e-3}, {"uH", 1e-6}};
+  // 1 V/krpm = 1 V per 1000·π/30 rad/s.
+  static const std::vector<Unit> emf = {{"V*s/rad", 1.0}, {"N*m/A", 1.0}, {"V/krpm", 30.0 / (1000.0 * M_PI)}};
+  static const std::vector<Unit> visc = {{"N*m*s/rad", 1.0}};
   switch (d) {
     case Dimension::kNone: return none;
     case Dimension::kLength: return length;
@@ -53,6 +60,12 @@ const std::vector<Unit>& Table(Dimension d) {
     case Dimension::kTemperatureDifference: return dtemp;
     case Dimension::kDensity: return dens;
     case Dimension::kTime: return time;
+    case Dimension::kVoltage: return volt;
+    case Dimension::kCurrent: return amp;
+    case Dimension::kResistance: return ohm;
+    case Dimension::kInductance: return henry;
+    case Dimension::kBackEmf: return emf;
+    case Dimension::kViscousFriction: return visc;
   }
   return none;
 }

@@ -9,6 +9,7 @@
 #include "colibri/blocks/mixer.hpp"
 #include "colibri/blocks/rigid_body.hpp"
 #include "colibri/core/errors.hpp"
+#include "colibri/propulsion/propulsion_model.hpp"
 
 namespace colibri {
 namespace {
@@ -96,6 +97,22 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
        << ", \"torque\": " << Num(t.op.x[ac.StateIndex(n + ".torque")]) << ", \"power\": " << out("power")
        << ", \"ct\": " << out("ct") << ", \"cp\": " << out("cp")
        << ", \"ct_over_sigma\": " << out("ct_over_sigma") << '}';
+    first = false;
+  }
+  os << "\n  ],\n  \"motors\": [";
+  first = true;
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    const auto* m = dynamic_cast<const PropulsionModel*>(&ac.block(b));
+    if (!m) continue;
+    os << (first ? "\n    {" : ",\n    {") << "\"name\": " << Quote(m->name())
+       << ", \"model\": " << Quote(m->type_name()) << ", \"rotor\": " << Quote(m->config().rotor)
+       << ", \"omega\": " << Num(t.op.x[ac.StateIndex(m->OmegaName())]);
+    const int o = ac.output_offset(b);
+    for (int k = 0; k < m->num_outputs(); ++k) {
+      std::string key = m->outputs()[k].name.substr(m->name().size() + 1);
+      os << ", " << Quote(key) << ": " << Num(y[o + k]);
+    }
+    os << '}';
     first = false;
   }
   os << "\n  ],\n  \"active_limits\": ";

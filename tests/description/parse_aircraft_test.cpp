@@ -1091,7 +1091,7 @@ TEST_F(Validation, UnknownColibriElementUnderRobot) {
   const std::string at = At(path, xml, "<colibri:engine");
   COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
                             "<colibri:engine name='e1'>", "unknown colibri element",
-                            "colibri:aircraft, colibri:rotor, colibri:mixer, colibri:sas");
+                            "colibri:aircraft, colibri:rotor, colibri:propulsion, colibri:mixer, colibri:sas");
 }
 
 TEST_F(Validation, UnknownChildElement) {
@@ -1400,12 +1400,23 @@ TEST_F(Validation, UnknownSpeedMode) {
                             "'variable'", "accepted: constant, control");
 }
 
-TEST_F(Validation, SpeedModeStateIsNotSupportedYet) {
-  const std::string xml = Replace(kBase, "mode=\"constant\"", "mode=\"state\"");
-  const std::string path = Write("a.urdf", xml);
-  const std::string at = At(path, xml, "<colibri:speed");
+TEST_F(Validation, SpeedModeStateNeedsAPropulsionElement) {
+  // Speed mode 'state' names the propulsion block that owns the speed.
+  std::string xml = Replace(kBase, "mode=\"constant\"", "mode=\"state\"");
+  std::string path = Write("a.urdf", xml);
+  std::string at = At(path, xml, "<colibri:speed");
   COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(), "<colibri:speed>",
-                            "'state'", "propulsion model", "accepted: constant, control");
+                            "missing required attribute 'propulsion'");
+  // ... and that block must exist.
+  xml = Replace(kBase, "mode=\"constant\"", "mode=\"state\" propulsion=\"m1\"");
+  path = Write("b.urdf", xml);
+  at = At(path, xml, "<colibri:rotor");
+  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+                            "no <colibri:propulsion name=\"m1\">");
+  // An unknown mode lists the three accepted ones.
+  xml = Replace(kBase, "mode=\"constant\"", "mode=\"electric\"");
+  path = Write("c.urdf", xml);
+  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, "accepted: constant, control, state");
 }
 
 TEST_F(Validation, ConstantSpeedWithAnEffector) {
@@ -1900,7 +1911,9 @@ TEST_F(FormatReference, EveryDocumentedNameIsUsedByAGoodFile) {
   // must parse; together they must use every name the checklist documents.
   std::set<std::string> used;
   for (const fs::path& p : {kExample, kData / "everything.urdf", kData / "tilted_quad_frd.urdf",
-                            kData / "tilted_quad_flu.urdf"}) {
+                            kData / "tilted_quad_flu.urdf",
+                            kExample.parent_path().parent_path() / "trv80_rotor_stand" /
+                                "trv80_rotor_stand.urdf"}) {
     EXPECT_NO_THROW(ParseAircraftFile(p.string())) << p;
     UsedNames(Slurp(p), &used);
   }

@@ -155,8 +155,10 @@ DiskRotor::Loads<T> DiskRotor::CalcLoads(const EvalContext& ctx, const LocalView
   }
   // Shaft torque reaches the airframe through the drive: −(Q_A + I_r Ω̇) ẑ_H;
   // gyroscopic moment of the spinning parts: −ω_H × h_H, h_H = I_r Ω ẑ_H.
-  m_body_h[2] = -out.torque - c.rotor_inertia * omega_dot;
-  const Vector3<T> h(T(0), T(0), c.rotor_inertia * omega);
+  const T spin_inertia =
+      ref_drive_inertia_ >= 0 ? c.rotor_inertia + in.ref(ref_drive_inertia_) : T(c.rotor_inertia);
+  m_body_h[2] = -out.torque - spin_inertia * omega_dot;
+  const Vector3<T> h(T(0), T(0), spin_inertia * omega);
   m_body_h -= Cross(w_h, h);
   out.force_b = g * f_h;
   out.moment_b = det_g_ * (g * m_body_h) + Cross(pos, out.force_b);

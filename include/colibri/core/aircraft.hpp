@@ -28,6 +28,18 @@
 
 namespace colibri {
 
+/// Deletes a block: with `delete`, or through the function of the plugin that
+/// created it (which also keeps the plugin's library loaded until then).
+struct BlockDeleter {
+  std::shared_ptr<void> keep_alive;
+  void (*destroy)(Block*) = nullptr;
+  void operator()(Block* b) const {
+    if (destroy) destroy(b);
+    else delete b;
+  }
+};
+using BlockPtr = std::unique_ptr<Block, BlockDeleter>;
+
 /// Where a resolved reference points.
 enum class RefSource { kState, kStateDerivative, kInput, kParam };
 
@@ -76,6 +88,8 @@ class Aircraft {
     return ref;
   }
   void AddBlock(std::unique_ptr<Block> block);
+  /// Adds a block with its own deleter (plugin-made blocks).
+  void AddBlock(BlockPtr block);
   /// Declares a pilot input channel, e.g. "lat" [-].
   void AddInput(InputSpec spec);
   /// The environment. It is a value, not structure: it may be edited at any
@@ -176,7 +190,7 @@ class Aircraft {
               double* z) const;
   void Scatter(int b, const Eigen::MatrixXd& local, int row0, SystemJacobians* jac) const;
 
-  std::vector<std::unique_ptr<Block>> blocks_;
+  std::vector<BlockPtr> blocks_;
   std::vector<InputSpec> inputs_;
   Environment env_;
   bool finalized_ = false;

@@ -152,6 +152,8 @@ class Block {
   int DeclareParam(ParamSpec spec);
   int DeclareRef(std::string name, RefKind kind = RefKind::kValue);
   int DeclareOutput(OutputSpec spec);
+  /// A declared state, for adjusting its scales in a derived constructor.
+  StateSpec& mutable_state(int i) { return states_[i]; }
 
   virtual void DoCalcResidual(const EvalContext& ctx, const LocalView<double>& in,
                               double* r) const = 0;

@@ -17,6 +17,8 @@
 #include "colibri/blocks/rigid_body.hpp"
 #include "colibri/blocks/sas.hpp"
 #include "colibri/core/aircraft.hpp"
+#include "colibri/plugin/plugin_loader.hpp"
+#include "colibri/propulsion/propulsion_model.hpp"
 #include "colibri/solvers/trim.hpp"
 
 namespace colibri {
@@ -36,6 +38,12 @@ struct RotorDescription {
   SourceLocation where;
 };
 
+struct PropulsionDescription {
+  std::string model;  ///< registered plugin model name
+  PropulsionConfig config;
+  SourceLocation where;
+};
+
 struct AircraftDescription {
   std::string name;            ///< the robot's name
   std::string file;            ///< path of the description file
@@ -46,6 +54,9 @@ struct AircraftDescription {
   Eigen::Vector3d cg = Eigen::Vector3d::Zero();  ///< CG in the base link frame, FRD [m]
   SourceLocation body_where;
   std::vector<RotorDescription> rotors;
+  std::vector<PropulsionDescription> propulsion;
+  /// The plugins found for this description (set when it has propulsion).
+  std::shared_ptr<PluginRegistry> plugins;
   std::vector<InputSpec> inputs;  ///< pilot inputs (the mixer's)
   bool has_mixer = false;
   MixerConfig mixer;

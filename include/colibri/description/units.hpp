@@ -20,6 +20,12 @@ enum class Dimension {
   kTemperatureDifference,  ///< K, degC
   kDensity,          ///< kg/m^3, slug/ft^3
   kTime,             ///< s, ms
+  kVoltage,          ///< V, mV
+  kCurrent,          ///< A, mA
+  kResistance,       ///< ohm, mohm
+  kInductance,       ///< H, mH, uH
+  kBackEmf,          ///< V*s/rad (= N*m/A), V/krpm
+  kViscousFriction,  ///< N*m*s/rad
 };
 
 /// The SI unit of a dimension, as written in messages ("m", "rad/s", ...).

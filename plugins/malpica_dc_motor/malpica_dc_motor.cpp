@@ -1,0 +1,91 @@
+// The Malpica DC motor: the electric motor of report eq. (1) (Malpica and
+// Withrow-Maser, VFS 2020; Celi, HeliUM final report, 2024, §3) driving a rotor
+// through a gear ratio r, in its physical form (SPEC §5.6), SI units:
+//
+//     (I_r + J r²) Ω̇ = (K_e r / R_a)(V_a − K_e r Ω) − B r² Ω − Q_A
+//
+// K_e back-EMF (= torque) constant [V s/rad], R_a armature resistance [ohm],
+// B viscous friction [N m s/rad], J inertia of the high-speed drive parts
+// [kg m²], r gear ratio (motor speed / rotor speed), I_r the rotor's inertia
+// (from the rotor), V_a the armature voltage (the input), Q_A ≥ 0 the torque
+// the rotor requires.
+//
+// The signs printed in the report's eq. (1) differ: read literally, the
+// back-EMF and friction terms feed the speed back positively (they add energy)
+// and a higher voltage lowers the speed; with the electrical damping
+// K_e² r²/R_a larger than the aerodynamic ∂Q_A/∂Ω the speed diverges at a
+// constant voltage. This plugin implements the physical form above; the report's
+// factor c (lb ft per N m) does not appear because colibri is SI.
+//
+// Outputs: armature current i = (V_a − K_e r Ω)/R_a [A], electrical power V_a i
+// [W], the voltage [V]. Energy: V_a i = Q_A Ω + i² R_a + B r² Ω² + d/dt(½ (I_r + J r²) Ω²).
+
+#include <colibri/plugin/register_plugin.hpp>
+
+namespace {
+
+using colibri::Dimension;
+
+class MalpicaDcMotor final : public colibri::PropulsionModel {
+ public:
+  static const std::vector<colibri::PropulsionParamSpec>& Parameters() {
+    static const std::vector<colibri::PropulsionParamSpec> p = {
+        {"Ke", Dimension::kBackEmf, true, 0.0, "back-EMF (= torque) constant K_e"},
+        {"Ra", Dimension::kResistance, true, 0.0, "armature resistance R_a"},
+        {"B", Dimension::kViscousFriction, false, 0.0, "viscous friction B (motor side)"},
+        {"J", Dimension::kInertia, false, 0.0, "inertia J of the high-speed drive parts"},
+        {"gear_ratio", Dimension::kNone, false, 1.0, "gear ratio r = motor speed / rotor speed"},
+    };
+    return p;
+  }
+
+  explicit MalpicaDcMotor(const colibri::PropulsionConfig& c)
+      : PropulsionModel(c, "malpica_dc_motor", Parameters(),
+                        Value(c, "J", 0.0) * Value(c, "gear_ratio", 1.0) * Value(c, "gear_ratio", 1.0)),
+        ke_(Param("Ke")), ra_(Param("Ra")), b_(Param("B")), gear_(Param("gear_ratio")) {
+    if (!(ke_ > 0.0)) Fail("Ke must be > 0 V*s/rad");
+    if (!(ra_ > 0.0)) Fail("Ra must be > 0 ohm");
+    if (!(b_ >= 0.0)) Fail("B must be >= 0 N*m*s/rad");
+    if (!(Param("J") >= 0.0)) Fail("J must be >= 0 kg*m^2");
+    if (!(gear_ > 0.0)) Fail("gear_ratio must be > 0");
+    // Row scale: the electrical torque at the nominal speed.
+    mutable_state(omega_).residual_scale = ke_ * ke_ * gear_ * gear_ / ra_ * config().omega_nominal;
+    DeclareOutput({name() + ".current", "A", "armature current"});
+    DeclareOutput({name() + ".electrical_power", "W", "electrical power V_a i"});
+    DeclareOutput({name() + ".voltage", "V", "armature voltage"});
+  }
+
+  template <typename T>
+  void Residual(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* r) const {
+    const T& omega = in.x(omega_);
+    const T& v = in.ref(input_ref_);
+    const T& q_a = in.ref(torque_ref_);
+    const T inertia = config().rotor_inertia + in.p(drive_inertia_param_);
+    const double kr = ke_ * gear_;
+    r[0] = inertia * in.xdot(omega_) - ((kr / ra_) * (v - kr * omega) - b_ * gear_ * gear_ * omega - q_a);
+  }
+  template <typename T>
+  void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* y) const {
+    const T& v = in.ref(input_ref_);
+    const T i = (v - ke_ * gear_ * in.x(omega_)) / ra_;
+    y[0] = i;
+    y[1] = v * i;
+    y[2] = v;
+  }
+
+  COLIBRI_AUTODIFF_BLOCK()
+
+  static double Value(const colibri::PropulsionConfig& c, const char* k, double def) {
+    auto it = c.params.find(k);
+    return it == c.params.end() ? def : it->second;
+  }
+  double ke_, ra_, b_, gear_;
+};
+
+COLIBRI_DEFINE_AUTODIFF_BLOCK(MalpicaDcMotor)
+
+}  // namespace
+
+COLIBRI_PLUGIN("malpica_dc_motor", "1.0.0",
+               COLIBRI_PLUGIN_MODEL(MalpicaDcMotor, "malpica_dc_motor",
+                                    "DC motor of the HeliUM report eq. (1), physical signs"))

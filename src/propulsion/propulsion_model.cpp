@@ -1,0 +1,60 @@
+#include "colibri/propulsion/propulsion_model.hpp"
+
+#include <cmath>
+
+#include "colibri/core/errors.hpp"
+
+namespace colibri {
+
+PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string model,
+                                 const std::vector<PropulsionParamSpec>& specs,
+                                 double drive_inertia)
+    : Block(config.name), config_(config), model_(std::move(model)), specs_(specs) {
+  std::string accepted;
+  for (const auto& s : specs_) accepted += (accepted.empty() ? "" : ", ") + std::string(s.name);
+  for (const auto& [k, v] : config_.params) {
+    bool known = false;
+    for (const auto& s : specs_) known |= (k == s.name);
+    if (!known)
+      Fail("unknown parameter '" + k + "' (accepted: " + (accepted.empty() ? "none" : accepted) + ")");
+    if (!std::isfinite(v)) Fail("parameter '" + k + "' is not finite");
+  }
+  for (const auto& s : specs_)
+    if (s.required && !config_.params.count(s.name))
+      Fail(std::string("missing required parameter '") + s.name + "' [" + SiUnit(s.dimension) +
+           "]: " + s.description);
+  if (config_.rotor.empty()) Fail("names no rotor to drive");
+  if (!(config_.rotor_inertia >= 0.0)) Fail("rotor inertia must be >= 0 kg m^2");
+  if (!(config_.omega_nominal > 0.0)) Fail("nominal rotor speed must be > 0 rad/s");
+  if (!(drive_inertia >= 0.0) || !std::isfinite(drive_inertia))
+    Fail("drive inertia must be >= 0 kg m^2");
+  input_ = config_.input.empty() ? name() + ".voltage" : config_.input;
+  StateSpec s;
+  s.name = OmegaName();
+  s.unit = "rad/s";
+  s.kind = StateKind::kDifferential;
+  s.initial = config_.omega_nominal;
+  s.scale = config_.omega_nominal;
+  s.residual_scale = 1.0;  // set by the model (a torque scale) if it likes
+  s.description = "rotor speed (propulsion state)";
+  omega_ = DeclareState(s);
+  input_ref_ = DeclareRef(input_);
+  torque_ref_ = DeclareRef(config_.rotor + ".torque");
+  drive_inertia_param_ = DeclareParam(
+      {DriveInertiaName(), "kg m^2", drive_inertia, "drive inertia referred to the rotor shaft"});
+}
+
+double PropulsionModel::Param(const char* n) const {
+  auto it = config_.params.find(n);
+  if (it != config_.params.end()) return it->second;
+  for (const auto& s : specs_)
+    if (std::string(s.name) == n) return s.default_value;
+  Fail(std::string("internal: no parameter spec '") + n + "'");
+}
+
+void PropulsionModel::Fail(const std::string& what) const {
+  throw ConfigError((config_.where.empty() ? "" : config_.where + ": ") + model_ + " '" +
+                    name() + "': " + what);
+}
+
+}  // namespace colibri
