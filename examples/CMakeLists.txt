@@ -1,1 +1,2 @@
 add_subdirectory(host_app)
+add_subdirectory(trv80_rotor_stand)

@@ -29,3 +29,42 @@ add_test(NAME install.host_app_builds_against_installed_tree
     -DSANITIZE=${COLIBRI_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.host_app_builds_against_installed_tree PROPERTIES TIMEOUT 900)
+
+# Deliberately broken plugins (tests/plugin/broken) for the loader's tests, in a
+# folder of their own; the plugin tests also need the shipped plugins built.
+set(COLIBRI_BROKEN_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken_plugins")
+add_subdirectory(plugin/broken)
+if(TARGET plugin_plugin_loader_test)
+  target_compile_definitions(plugin_plugin_loader_test PRIVATE
+    COLIBRI_BROKEN_PLUGIN_DIR="${COLIBRI_BROKEN_PLUGIN_DIR}")
+  add_dependencies(plugin_plugin_loader_test colibri_broken_plugins malpica_dc_motor
+                   dc_motor_inductance)
+endif()
+if(TARGET propulsion_dc_motor_test)
+  add_dependencies(propulsion_dc_motor_test malpica_dc_motor dc_motor_inductance)
+endif()
+
+# A propulsion plugin built out of tree: install this build to a scratch prefix,
+# build examples/custom_motor_plugin against it (find_package + colibri_add_plugin),
+# and trim its stand with the installed CLI, the plugin found through COLIBRI_PLUGIN_PATH.
+add_test(NAME install.custom_plugin_builds_and_trims_against_installed_tree
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_plugin_test
+    -DSANITIZE=${COLIBRI_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_plugin_test.cmake)
+set_tests_properties(install.custom_plugin_builds_and_trims_against_installed_tree PROPERTIES TIMEOUT 900)
+
+# Both install tests install this build (and write its install_manifest.txt):
+# never at the same time.
+set_tests_properties(install.host_app_builds_against_installed_tree
+                     install.custom_plugin_builds_and_trims_against_installed_tree
+                     PROPERTIES RESOURCE_LOCK colibri_install)
+
+# Shipped XML files are well-formed for strict parsers too.
+find_program(COLIBRI_PYTHON3 NAMES python3)
+if(COLIBRI_PYTHON3)
+  add_test(NAME xml.shipped_files_are_well_formed
+           COMMAND ${COLIBRI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/xml_well_formed.py ${PROJECT_SOURCE_DIR})
+endif()

@@ -45,7 +45,7 @@
   </colibri:rotor>
 
   <!-- No mixer drives motor1.voltage, so it is an input of the aircraft: a trim
-       with "--target rotor1.rpm=2500" solves for it, as the report did. -->
+       with the target rotor1.rpm = 2500 solves for it, as the report did. -->
   <colibri:propulsion name="motor1" rotor="rotor1" model="malpica_dc_motor" input="motor1.voltage">
     <colibri:param name="Ke" value="0.05" unit="V*s/rad"/>
     <colibri:param name="Ra" value="0.05" unit="ohm"/>

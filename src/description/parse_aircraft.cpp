@@ -55,6 +55,8 @@ std::string Join(const std::vector<std::string>& v) {
 // Rejects attributes outside `allowed`.
 void CheckAttributes(const Context& c, const XMLElement* e, const std::vector<std::string>& allowed) {
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    // Namespace declarations (xmlns:colibri in a component file) are XML's own.
+    if (std::string(a->Name()).rfind("xmlns", 0) == 0) continue;
     bool ok = false;
     for (const auto& n : allowed) ok |= (n == a->Name());
     if (!ok)

@@ -60,6 +60,21 @@ std::string CompareStamps(const ColibriPluginStamp& p, const ColibriPluginStamp&
 
 }  // namespace
 
+namespace {
+// The folder libcolibri was loaded from, found at run time, so that an
+// installed colibri finds <its libdir>/colibri/plugins wherever it was
+// installed (cmake --install --prefix moves it after configuration).
+std::string LoadedPluginDir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&LoadedPluginDir), &info) == 0 || !info.dli_fname)
+    return "";
+  std::error_code ec;
+  const std::filesystem::path lib = std::filesystem::weakly_canonical(info.dli_fname, ec);
+  if (ec) return "";
+  return (lib.parent_path() / "colibri" / "plugins").string();
+}
+}  // namespace
+
 std::vector<std::string> PluginRegistry::DefaultSearchPath(const std::string& description_dir) {
   std::vector<std::string> path;
   if (const char* env = std::getenv("COLIBRI_PLUGIN_PATH")) {
@@ -69,8 +84,12 @@ std::vector<std::string> PluginRegistry::DefaultSearchPath(const std::string& de
       if (!dir.empty()) path.push_back(dir);
   }
   if (!description_dir.empty()) path.push_back(description_dir);
-  if (*COLIBRI_PLUGIN_INSTALL_DIR) path.push_back(COLIBRI_PLUGIN_INSTALL_DIR);
-  if (*COLIBRI_PLUGIN_BUILD_DIR) path.push_back(COLIBRI_PLUGIN_BUILD_DIR);
+  auto add = [&](const std::string& dir) {
+    if (!dir.empty() && std::find(path.begin(), path.end(), dir) == path.end()) path.push_back(dir);
+  };
+  add(LoadedPluginDir());  // installed: <libdir>/colibri/plugins next to libcolibri
+  add(COLIBRI_PLUGIN_INSTALL_DIR);
+  add(COLIBRI_PLUGIN_BUILD_DIR);
   return path;
 }
 

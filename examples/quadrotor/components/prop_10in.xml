@@ -2,7 +2,7 @@
 <!-- A generic 10-inch two-bladed fixed-pitch propeller with its motor's rotor
      (the one of examples/host_app/quadrotor.hpp), described once and placed
      four times by quadrotor.urdf. An instance may override any parameter. -->
-<colibri:rotor model="disk" flap="rigid">
+<colibri:rotor xmlns:colibri="https://colibri.invalid/urdf/1" model="disk" flap="rigid">
   <colibri:param name="blades" value="2"/>
   <colibri:param name="radius" value="0.127" unit="m"/>
   <colibri:param name="chord" value="0.02" unit="m"/>

@@ -4,8 +4,9 @@
 ///
 /// Search path, in order: the folders in the environment variable
 /// `COLIBRI_PLUGIN_PATH` (colon separated), the folder of the aircraft
-/// description, the installed plugin folder (`<prefix>/lib/colibri/plugins`),
-/// and this build's own plugin folder. Every `libcolibri_*.so` found is opened
+/// description, the plugin folder next to the loaded libcolibri
+/// (`<libdir>/colibri/plugins`, wherever it was installed), the configured
+/// install folder, and this build's own plugin folder. Every `libcolibri_*.so` found is opened
 /// (RTLD_NOW | RTLD_LOCAL) and its manifest checked against the host's ABI
 /// stamp; models are found by their registered name. Every object a plugin
 /// creates keeps its library loaded until the object is destroyed (by the

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- A generic 9-inch two-bladed fixed-pitch propeller (radius 4.5 in), placed
      four times by tilted_quad_frd.urdf and tilted_quad_flu.urdf. -->
-<colibri:rotor model="disk" flap="rigid">
+<colibri:rotor xmlns:colibri="https://colibri.invalid/urdf/1" model="disk" flap="rigid">
   <colibri:param name="blades" value="2"/>
   <colibri:param name="radius" value="4.5" unit="in"/>
   <colibri:param name="chord" value="0.02" unit="m"/>

@@ -2,7 +2,7 @@
 <!-- A four-bladed tail rotor, placed by everything.urdf. It sets the sense, so
      the instance may leave it out; every length and angle is in a non-SI unit
      to exercise the conversion. -->
-<colibri:rotor sense="cw" model="disk" flap="rigid" small_angle="false">
+<colibri:rotor xmlns:colibri="https://colibri.invalid/urdf/1" sense="cw" model="disk" flap="rigid" small_angle="false">
   <colibri:param name="blades" value="4"/>
   <colibri:param name="radius" value="10" unit="in"/>
   <colibri:param name="chord" value="1.5" unit="in"/>

@@ -1,0 +1,203 @@
+# Installs the build in BUILD_DIR to WORK_DIR/prefix, builds the propulsion plugin
+# of examples/custom_motor_plugin out of tree against that prefix
+# (find_package(colibri) + colibri_add_plugin), and runs the INSTALLED colibri CLI
+# with COLIBRI_PLUGIN_PATH on the plugin's build folder: `colibri plugins` lists the
+# model and `colibri trim` of the stand that uses it converges at 2500 rpm.
+foreach(v BUILD_DIR SOURCE_DIR WORK_DIR)
+  if(NOT ${v})
+    message(FATAL_ERROR "custom_plugin_test.cmake needs -D${v}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+set(example "${SOURCE_DIR}/examples/custom_motor_plugin")
+set(plugin_build "${WORK_DIR}/build")
+set(plugin_lib "${plugin_build}/libcolibri_esc_brushless_motor.so")
+
+# run(<what> [EXPECT_FAIL] <command...>): last_output and last_error hold stdout
+# and stderr; the command must succeed (or, with EXPECT_FAIL, must fail).
+function(run what)
+  set(expect_fail OFF)
+  set(cmd ${ARGN})
+  list(GET cmd 0 first)
+  if(first STREQUAL "EXPECT_FAIL")
+    set(expect_fail ON)
+    list(REMOVE_AT cmd 0)
+  endif()
+  execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(expect_fail AND rc EQUAL 0)
+    message(FATAL_ERROR "${what} succeeded but should have failed:\n${out}\n${err}")
+  elseif(NOT expect_fail AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+  set(last_error "${err}" PARENT_SCOPE)
+endfunction()
+
+# ---- the installed package ----------------------------------------------------
+run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
+foreach(f bin/colibri
+          lib/cmake/colibri/colibriConfig.cmake
+          lib/cmake/colibri/colibriPluginHelpers.cmake
+          lib/colibri/plugins/libcolibri_malpica_dc_motor.so
+          include/colibri/plugin/register_plugin.hpp
+          include/colibri/testing/block_harness.hpp)
+  if(NOT EXISTS "${prefix}/${f}")
+    message(FATAL_ERROR "the installed tree lacks ${f}")
+  endif()
+endforeach()
+
+# ---- the plugin, out of tree, against the installed package -------------------
+# Warnings are errors for the example too; sanitized builds sanitize the plugin.
+set(cxx_flags "-Wall -Wextra -Werror")
+if(SANITIZE)
+  string(APPEND cxx_flags " -fsanitize=address,undefined -fno-omit-frame-pointer")
+endif()
+run("configure examples/custom_motor_plugin" ${CMAKE_COMMAND} -S "${example}" -B "${plugin_build}"
+    "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON "-DCMAKE_CXX_FLAGS=${cxx_flags}")
+# The colibri it found must be the scratch install, not the build tree or /usr/local.
+file(STRINGS "${plugin_build}/CMakeCache.txt" colibri_dir REGEX "^colibri_DIR:")
+string(REGEX REPLACE "^colibri_DIR:[A-Z]+=" "" colibri_dir "${colibri_dir}")
+file(REAL_PATH "${colibri_dir}" colibri_dir)
+file(REAL_PATH "${prefix}/lib/cmake/colibri" expected_dir)
+if(NOT colibri_dir STREQUAL expected_dir)
+  message(FATAL_ERROR "find_package(colibri) found '${colibri_dir}', not the scratch install '${expected_dir}'")
+endif()
+run("build examples/custom_motor_plugin" ${CMAKE_COMMAND} --build "${plugin_build}")
+if(NOT EXISTS "${plugin_lib}")
+  message(FATAL_ERROR "colibri_add_plugin did not write ${plugin_lib}")
+endif()
+# Only the manifest entry is exported (CXX_VISIBILITY_PRESET hidden).
+find_program(NM nm)
+if(NM)
+  run("nm -D" ${NM} -D --defined-only "${plugin_lib}")
+  if(NOT last_output MATCHES "colibri_plugin_manifest_v1")
+    message(FATAL_ERROR "the plugin does not export colibri_plugin_manifest_v1:\n${last_output}")
+  endif()
+  if(last_output MATCHES "EscBrushlessMotor")
+    message(FATAL_ERROR "the plugin exports its model class's symbols:\n${last_output}")
+  endif()
+endif()
+# Its install rule puts it in <prefix>/lib/colibri/plugins.
+run("cmake --install the plugin" ${CMAKE_COMMAND} --install "${plugin_build}"
+    --prefix "${WORK_DIR}/plugin_prefix")
+if(NOT EXISTS "${WORK_DIR}/plugin_prefix/lib/colibri/plugins/libcolibri_esc_brushless_motor.so")
+  message(FATAL_ERROR "the plugin's install rule did not install it to lib/colibri/plugins")
+endif()
+
+# ---- the installed CLI finds and uses it --------------------------------------
+set(colibri "${prefix}/bin/colibri")
+set(with_path ${CMAKE_COMMAND} -E env "COLIBRI_PLUGIN_PATH=${plugin_build}")
+set(without_path ${CMAKE_COMMAND} -E env --unset=COLIBRI_PLUGIN_PATH)
+set(urdf "${example}/stand_with_custom_motor.urdf")
+
+run("installed colibri plugins" ${with_path} "${colibri}" plugins)
+set(listing "${last_output}")
+string(REGEX REPLACE "([][+.*()^$])" "\\\\\\1" plugin_lib_re "${plugin_lib}")
+if(NOT listing MATCHES "esc_brushless_motor  \\(esc_brushless_motor 1\\.0\\.0, ${plugin_lib_re}\\)")
+  message(FATAL_ERROR "colibri plugins does not list esc_brushless_motor from ${plugin_lib}:\n${listing}")
+endif()
+foreach(p "Ke +\\[V\\*s/rad\\] .*\\(required\\)" "Rm +\\[ohm\\] .*\\(required\\)" "tau +\\[s\\] " "J +\\[kg\\*m\\^2\\] ")
+  if(NOT listing MATCHES "${p}")
+    message(FATAL_ERROR "colibri plugins does not list the parameter '${p}':\n${listing}")
+  endif()
+endforeach()
+if(NOT listing MATCHES "  malpica_dc_motor  \\(")
+  message(FATAL_ERROR "the installed colibri does not find the shipped malpica_dc_motor:\n${listing}")
+endif()
+if(listing MATCHES "could not use")
+  message(FATAL_ERROR "colibri plugins reports libraries it could not use:\n${listing}")
+endif()
+# The installed colibri finds the plugin folder next to its own library
+# (<prefix>/lib/colibri/plugins), wherever --install put it, and loads the
+# shipped plugin from there rather than from the build tree.
+string(REGEX MATCH "malpica_dc_motor 1\\.0\\.0, ([^)]*)\\)" _ "${listing}")
+message(STATUS "installed colibri loads malpica_dc_motor from ${CMAKE_MATCH_1}")
+file(REAL_PATH "${prefix}" real_prefix)
+string(FIND "${CMAKE_MATCH_1}" "${real_prefix}/" at)
+if(NOT at EQUAL 0)
+  message(FATAL_ERROR "the installed colibri loaded malpica_dc_motor from '${CMAKE_MATCH_1}', "
+                      "not from its own prefix ${real_prefix}:\n${listing}")
+endif()
+
+# Without COLIBRI_PLUGIN_PATH the model is not found, and the error says where it looked.
+run("installed colibri plugins without COLIBRI_PLUGIN_PATH" ${without_path} "${colibri}" plugins)
+if(last_output MATCHES "esc_brushless_motor")
+  message(FATAL_ERROR "esc_brushless_motor was found without COLIBRI_PLUGIN_PATH:\n${last_output}")
+endif()
+run("trim without the plugin" EXPECT_FAIL ${without_path} "${colibri}" trim "${urdf}"
+    --target rotor1.rpm=2500 --out "${WORK_DIR}/no_plugin")
+if(NOT last_error MATCHES "no plugin provides the propulsion model 'esc_brushless_motor'; looked in:.*COLIBRI_PLUGIN_PATH")
+  message(FATAL_ERROR "a missing plugin gave an unhelpful error:\n${last_output}\n${last_error}")
+endif()
+
+run("installed colibri trim" ${with_path} "${colibri}" trim "${urdf}"
+    --target rotor1.rpm=2500 --out "${WORK_DIR}/trim")
+set(text "${last_output}")
+if(NOT text MATCHES "trim converged")
+  message(FATAL_ERROR "the trim of the stand with the custom motor did not converge:\n${text}")
+endif()
+if(NOT text MATCHES "rotor1 +[0-9.]+ +2500\\.0 ")
+  message(FATAL_ERROR "the trim did not reach 2500 rpm:\n${text}")
+endif()
+set(json_file "${WORK_DIR}/trim/trim.json")
+if(NOT EXISTS "${json_file}")
+  message(FATAL_ERROR "the trim wrote no ${json_file}")
+endif()
+file(READ "${json_file}" json)
+string(JSON converged GET "${json}" converged)
+if(NOT converged STREQUAL "ON")  # string(JSON) gives JSON true as ON
+  message(FATAL_ERROR "trim.json has \"converged\": ${converged}")
+endif()
+string(JSON rpm GET "${json}" rotors 0 rpm)
+string(JSON omega GET "${json}" rotors 0 omega)
+string(JSON torque GET "${json}" rotors 0 torque)
+string(JSON u GET "${json}" inputs motor1.voltage)
+string(JSON v GET "${json}" states motor1.esc_voltage)
+string(JSON model GET "${json}" motors 0 model)
+string(JSON current GET "${json}" motors 0 current)
+if(NOT model STREQUAL "esc_brushless_motor")
+  message(FATAL_ERROR "trim.json's motor is a '${model}', not esc_brushless_motor")
+endif()
+# The physics of the model, checked on the trimmed numbers: a steady ESC passes
+# the command (v = u), the motor torque balances the rotor's (Ke i = Q_A), and
+# u = Ke Omega + Rm Q_A / Ke, with Ke = 5.263 V/krpm = 0.0502579 V*s/rad and
+# Rm = 0.05 ohm from the URDF. math(EXPR) is integer-only: the numbers are
+# converted to integer micro-units (they are plain decimals of order 1e-3..1e4).
+function(to_micro var value)
+  if(NOT value MATCHES "^(-?)([0-9]+)(\\.([0-9]*))?$")
+    message(FATAL_ERROR "trim.json: '${value}' (${var}) is not a plain decimal")
+  endif()
+  set(sign "${CMAKE_MATCH_1}")
+  set(whole "${CMAKE_MATCH_2}")
+  string(SUBSTRING "${CMAKE_MATCH_4}000000" 0 6 frac)
+  string(REGEX REPLACE "^0+([0-9])" "\\1" frac "${frac}")
+  math(EXPR micro "${sign}(${whole} * 1000000 + ${frac})")
+  set(${var} ${micro} PARENT_SCOPE)
+endfunction()
+function(expect_near what a b tol)  # integers; |a - b| <= tol
+  math(EXPR d "${a} - ${b}")
+  if(d LESS 0)
+    math(EXPR d "-(${d})")
+  endif()
+  if(d GREATER tol)
+    message(FATAL_ERROR "${what}: ${a} vs ${b} micro-units (tolerance ${tol})\n${text}")
+  endif()
+endfunction()
+foreach(x rpm omega torque u v current)
+  to_micro(${x}_u "${${x}}")
+endforeach()
+set(ke_u 50258)   # 0.050258 V*s/rad
+set(rm_u 50000)   # 0.05 ohm
+expect_near("rotor1 rpm" ${rpm_u} 2500000000 1000)
+expect_near("ESC voltage v vs command u (steady ESC)" ${v_u} ${u_u} 100)
+math(EXPR ke_i "${ke_u} * ${current_u} / 1000000")
+expect_near("motor torque Ke i vs rotor torque Q_A" ${ke_i} ${torque_u} 200)
+math(EXPR u_model "${ke_u} * ${omega_u} / 1000000 + ${rm_u} * ${torque_u} / ${ke_u}")
+expect_near("command u vs Ke Omega + Rm Q_A / Ke" ${u_model} ${u_u} 1000)
+if(torque_u LESS 100000 OR u_u LESS 10000000 OR u_u GREATER 20000000)
+  message(FATAL_ERROR "implausible trim: Q_A = ${torque} N m, u = ${u} V\n${text}")
+endif()
+message(STATUS "the installed colibri trimmed the stand with the out-of-tree plugin: "
+               "${rpm} rpm at u = ${u} V, Q_A = ${torque} N m, i = ${current} A")

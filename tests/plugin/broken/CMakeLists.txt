@@ -1,0 +1,14 @@
+# Deliberately broken propulsion plugins for tests/plugin/plugin_loader_test.cpp.
+# They are written to their own folder, never to the build's plugin folder, so
+# that the default search path (and every other test) never sees them.
+include(colibriPluginHelpers)
+set(COLIBRI_PLUGIN_OUTPUT_DIRECTORY "${COLIBRI_BROKEN_PLUGIN_DIR}")
+colibri_add_plugin(broken_no_entry SOURCES no_entry.cpp)
+colibri_add_plugin(broken_abi_version SOURCES abi_version.cpp)
+colibri_add_plugin(broken_jet_size SOURCES jet_size.cpp)
+colibri_add_plugin(broken_throwing SOURCES throwing.cpp)
+foreach(t broken_no_entry broken_abi_version broken_jet_size broken_throwing)
+  target_link_libraries(${t} PRIVATE colibri_warnings)
+endforeach()
+add_custom_target(colibri_broken_plugins DEPENDS
+  broken_no_entry broken_abi_version broken_jet_size broken_throwing)
