@@ -53,7 +53,8 @@ class EscBrushlessMotor final : public colibri::PropulsionModel {
 
   explicit EscBrushlessMotor(const colibri::PropulsionConfig& c)
       : PropulsionModel(c, "esc_brushless_motor", Parameters(), Given(c, "J", 0.0)),
-        ke_(Param("Ke")), rm_(Param("Rm")), tau_(Param("tau")) {
+        ke_(Param("Ke")), rm_(Param("Rm")), tau_(Param("tau")), ke_slot_(ParamSlot("Ke")),
+        rm_slot_(ParamSlot("Rm")), tau_slot_(ParamSlot("tau")) {
     if (!(ke_ > 0.0)) Fail("Ke must be > 0 V*s/rad");
     if (!(rm_ > 0.0)) Fail("Rm must be > 0 ohm");
     if (!(tau_ > 0.0)) Fail("tau must be > 0 s");
@@ -80,15 +81,18 @@ class EscBrushlessMotor final : public colibri::PropulsionModel {
     const T& v = in.x(esc_voltage_);
     const T& u = in.ref(input_ref_);
     const T& q_a = in.ref(torque_ref_);
+    // Parameters are read from the block's tunable slots, so that a trim may
+    // solve for one (e.g. --free motor1.Ke with a target speed).
+    const T& ke = in.p(ke_slot_);
     const T inertia = config().rotor_inertia + in.p(drive_inertia_param_);
-    const T current = (v - ke_ * omega) / rm_;
-    r[omega_] = inertia * in.xdot(omega_) - (ke_ * current - q_a);  // (2)
-    r[esc_voltage_] = tau_ * in.xdot(esc_voltage_) - (u - v);       // (1)
+    const T current = (v - ke * omega) / in.p(rm_slot_);
+    r[omega_] = inertia * in.xdot(omega_) - (ke * current - q_a);          // (2)
+    r[esc_voltage_] = in.p(tau_slot_) * in.xdot(esc_voltage_) - (u - v);  // (1)
   }
   template <typename T>
   void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* y) const {
     const T& v = in.x(esc_voltage_);
-    const T current = (v - ke_ * in.x(omega_)) / rm_;
+    const T current = (v - in.p(ke_slot_) * in.x(omega_)) / in.p(rm_slot_);
     y[0] = current;
     y[1] = v * current;
   }
@@ -103,6 +107,7 @@ class EscBrushlessMotor final : public colibri::PropulsionModel {
     return it == c.params.end() ? def : it->second;
   }
   double ke_, rm_, tau_;
+  int ke_slot_, rm_slot_, tau_slot_;  // local indices of the tunable parameters
   int esc_voltage_ = 1;
 };
 

@@ -30,7 +30,8 @@ class DcMotorInductance final : public colibri::PropulsionModel {
   explicit DcMotorInductance(const colibri::PropulsionConfig& c)
       : PropulsionModel(c, "dc_motor_inductance", Parameters(), DriveInertia(c)),
         ke_(Param("Ke")), ra_(Param("Ra")), la_(Param("La")), b_(Param("B")),
-        gear_(Param("gear_ratio")) {
+        gear_(Param("gear_ratio")), ke_slot_(ParamSlot("Ke")), ra_slot_(ParamSlot("Ra")),
+        la_slot_(ParamSlot("La")), b_slot_(ParamSlot("B")), gear_slot_(ParamSlot("gear_ratio")) {
     if (!(ke_ > 0.0)) Fail("Ke must be > 0 V*s/rad");
     if (!(ra_ > 0.0)) Fail("Ra must be > 0 ohm");
     if (!(la_ > 0.0)) Fail("La must be > 0 H (use malpica_dc_motor for L = 0)");
@@ -55,10 +56,12 @@ class DcMotorInductance final : public colibri::PropulsionModel {
     const T& i = in.x(current_);
     const T& v = in.ref(input_ref_);
     const T& q_a = in.ref(torque_ref_);
+    // Parameters from the tunable slots (a trim may free one).
+    const T& gear = in.p(gear_slot_);
     const T inertia = config().rotor_inertia + in.p(drive_inertia_param_);
-    const double kr = ke_ * gear_;
-    r[omega_] = inertia * in.xdot(omega_) - (kr * i - b_ * gear_ * gear_ * omega - q_a);
-    r[current_] = la_ * in.xdot(current_) - (v - ra_ * i - kr * omega);
+    const T kr = in.p(ke_slot_) * gear;
+    r[omega_] = inertia * in.xdot(omega_) - (kr * i - in.p(b_slot_) * gear * gear * omega - q_a);
+    r[current_] = in.p(la_slot_) * in.xdot(current_) - (v - in.p(ra_slot_) * i - kr * omega);
   }
   template <typename T>
   void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* y) const {
@@ -75,7 +78,8 @@ class DcMotorInductance final : public colibri::PropulsionModel {
     };
     return get("J", 0.0) * get("gear_ratio", 1.0) * get("gear_ratio", 1.0);
   }
-  double ke_, ra_, la_, b_, gear_;
+  double ke_, ra_, la_, b_, gear_;  // configured values (validation, scales)
+  int ke_slot_, ra_slot_, la_slot_, b_slot_, gear_slot_;
   int current_ = 1;
 };
 

@@ -42,7 +42,9 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
   explicit MalpicaDcMotor(const colibri::PropulsionConfig& c)
       : PropulsionModel(c, "malpica_dc_motor", Parameters(),
                         Value(c, "J", 0.0) * Value(c, "gear_ratio", 1.0) * Value(c, "gear_ratio", 1.0)),
-        ke_(Param("Ke")), ra_(Param("Ra")), b_(Param("B")), gear_(Param("gear_ratio")) {
+        ke_(Param("Ke")), ra_(Param("Ra")), b_(Param("B")), gear_(Param("gear_ratio")),
+        ke_slot_(ParamSlot("Ke")), ra_slot_(ParamSlot("Ra")), b_slot_(ParamSlot("B")),
+        gear_slot_(ParamSlot("gear_ratio")) {
     if (!(ke_ > 0.0)) Fail("Ke must be > 0 V*s/rad");
     if (!(ra_ > 0.0)) Fail("Ra must be > 0 ohm");
     if (!(b_ >= 0.0)) Fail("B must be >= 0 N*m*s/rad");
@@ -55,19 +57,25 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
     DeclareOutput({name() + ".voltage", "V", "armature voltage"});
   }
 
+  // The parameters are read from the block's tunable slots (so that a trim may
+  // free one); the constructor validated their configured values.
   template <typename T>
   void Residual(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* r) const {
     const T& omega = in.x(omega_);
     const T& v = in.ref(input_ref_);
     const T& q_a = in.ref(torque_ref_);
+    const T& ke = in.p(ke_slot_);
+    const T& ra = in.p(ra_slot_);
+    const T& b = in.p(b_slot_);
+    const T& gear = in.p(gear_slot_);
     const T inertia = config().rotor_inertia + in.p(drive_inertia_param_);
-    const double kr = ke_ * gear_;
-    r[0] = inertia * in.xdot(omega_) - ((kr / ra_) * (v - kr * omega) - b_ * gear_ * gear_ * omega - q_a);
+    const T kr = ke * gear;
+    r[0] = inertia * in.xdot(omega_) - ((kr / ra) * (v - kr * omega) - b * gear * gear * omega - q_a);
   }
   template <typename T>
   void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* y) const {
     const T& v = in.ref(input_ref_);
-    const T i = (v - ke_ * gear_ * in.x(omega_)) / ra_;
+    const T i = (v - in.p(ke_slot_) * in.p(gear_slot_) * in.x(omega_)) / in.p(ra_slot_);
     y[0] = i;
     y[1] = v * i;
     y[2] = v;
@@ -79,7 +87,8 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
     auto it = c.params.find(k);
     return it == c.params.end() ? def : it->second;
   }
-  double ke_, ra_, b_, gear_;
+  double ke_, ra_, b_, gear_;  // configured values (validation, scales)
+  int ke_slot_, ra_slot_, b_slot_, gear_slot_;
 };
 
 COLIBRI_DEFINE_AUTODIFF_BLOCK(MalpicaDcMotor)

@@ -43,6 +43,8 @@ trim problem:
   --target NAME=VALUE   add an equation NAME = VALUE (a state or output; repeatable)
   --free NAME           add an unknown (a given state, an input or a parameter; repeatable)
   --fix NAME            hold a state or input at its initial value (repeatable)
+  --set NAME=VALUE      set an input, parameter or state's initial value [SI] (repeatable),
+                        e.g. --set motor1.voltage=14 --fix motor1.voltage
   --free-climb-rate     leave the climb rate free (drop the vertical-position row)
   --tolerance T         convergence tolerance on the scaled residual (default 1e-8)
 output:
@@ -57,6 +59,7 @@ struct Args {
   double duration = 10.0, rate = 100.0;
   std::vector<std::string> outputs;
   std::string initial;  ///< simulate from this trim.json instead of a new trim
+  std::vector<std::pair<std::string, double>> sets;  ///< initial values by name
   bool effector_inputs = false, bare = false, drop_neutral = false;
   std::vector<std::string> drop;  ///< neutral states to leave out of the linear model
   bool help = false;
@@ -124,6 +127,19 @@ Args Parse(int argc, char** argv) {
         throw ConfigError("option --target: '" + t.substr(eq + 1) + "' is not a number (SI units)");
       }
       a.trim.targets.emplace_back(name, val);
+    } else if (o == "--set") {
+      const std::string t = value();
+      const size_t eq = t.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw ConfigError("option --set: expected NAME=VALUE, got '" + t + "'");
+      try {
+        size_t used = 0;
+        const double val = std::stod(t.substr(eq + 1), &used);
+        if (used != t.size() - eq - 1 || !std::isfinite(val)) throw std::invalid_argument(t);
+        a.sets.emplace_back(t.substr(0, eq), val);
+      } catch (const std::exception&) {
+        throw ConfigError("option --set: '" + t.substr(eq + 1) + "' is not a number (SI units)");
+      }
     } else if (o == "--free") a.trim.free.push_back(value());
     else if (o == "--fix") a.trim.fixed.push_back(value());
     else if (o == "--free-climb-rate") a.trim.free_climb_rate = true;
@@ -245,7 +261,13 @@ colibri::TrimResult DoTrim(const colibri::Aircraft& ac, const colibri::AircraftD
     a.trim.condition = f;  // the description's default condition
   }
   a.trim.throw_on_failure = false;
-  colibri::TrimResult t = colibri::Trim(ac, a.trim);
+  colibri::OperatingPoint guess = ac.DefaultOperatingPoint();
+  for (const auto& [name, value] : a.sets) {
+    if (int i = ac.FindInput(name); i >= 0) guess.u[i] = value;
+    else if (int q = ac.FindParam(name); q >= 0) guess.p[q] = value;
+    else guess.x[ac.StateIndex(name)] = value;  // throws, listing the states, if unknown
+  }
+  colibri::TrimResult t = colibri::Trim(ac, a.trim, a.sets.empty() ? nullptr : &guess);
   colibri::WriteTrimJson(ac, t, OutFile(a, "trim.json"));
   std::printf("%s\n", t.message.c_str());
   const Eigen::VectorXd y = ac.Outputs(t.op);

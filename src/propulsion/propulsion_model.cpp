@@ -42,6 +42,14 @@ PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string mod
   torque_ref_ = DeclareRef(config_.rotor + ".torque");
   drive_inertia_param_ = DeclareParam(
       {DriveInertiaName(), "kg m^2", drive_inertia, "drive inertia referred to the rotor shaft"});
+  for (const auto& sp : specs_)
+    DeclareParam({name() + "." + sp.name, SiUnit(sp.dimension), Param(sp.name), sp.description});
+}
+
+int PropulsionModel::ParamSlot(const char* n) const {
+  for (size_t k = 0; k < specs_.size(); ++k)
+    if (std::string(specs_[k].name) == n) return drive_inertia_param_ + 1 + static_cast<int>(k);
+  Fail(std::string("internal: no parameter spec '") + n + "'");
 }
 
 double PropulsionModel::Param(const char* n) const {

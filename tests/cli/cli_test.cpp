@@ -223,3 +223,35 @@ TEST(Cli, ErrorsGoToStderrWithNonZeroStatus) {
 }
 
 }  // namespace
+
+namespace {
+
+// The report trimmed its stand at exactly 2500 RPM by choosing notional motor
+// parameters: hold the voltage at 14 V, target 2500 rpm, and solve for the
+// back-EMF constant K_e (examples/trv80_rotor_stand/trv80_rotor_stand.urdf).
+TEST(Cli, TrimSolvesForAMotorParameter) {
+  const std::string stand =
+      std::string(COLIBRI_SOURCE_DIR) + "/examples/trv80_rotor_stand/trv80_rotor_stand.urdf";
+  const fs::path out = Scratch("motor_param");
+  const CliRun r = Cli("trim " + stand + " --set motor1.voltage=14 --fix motor1.voltage" +
+                       " --target rotor1.rpm=2500 --free motor1.Ke --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string j = Slurp(out / "trim.json");
+  const double ke = JsonNumber(j, "motor1.Ke", j.find("\"unknowns\""));
+  const size_t motor = j.find("\"motors\"");
+  const double volts = JsonNumber(j, "voltage", motor), amps = JsonNumber(j, "current", motor);
+  const size_t rotor = j.find("\"rotors\"");
+  const double omega = JsonNumber(j, "omega", rotor), torque = JsonNumber(j, "torque", rotor);
+  EXPECT_EQ(volts, 14.0);                                     // held, exactly
+  EXPECT_NEAR(omega, 2500.0 * M_PI / 30.0, 1e-6);             // the target (scale 2.5 → 2.5e-8 rpm)
+  // Steady motor (r = 1, B = 1e-5 N m s/rad from the file): K_e i = Q_A + B Ω
+  // and i = (V − K_e Ω)/R_a with R_a = 0.05 ohm; both to the trim tolerance
+  // (1e-8 of the row scale K_e² Ω/R_a ≈ 13 N m → 1e-7 N m, 1e-6 A).
+  EXPECT_NEAR(ke * amps, torque + 1e-5 * omega, 1e-7);
+  EXPECT_NEAR(amps, (volts - ke * omega) / 0.05, 1e-6);
+  // A higher voltage than the 13.69 V that 2500 rpm needs at K_e = 0.05 asks
+  // for a larger back-EMF constant.
+  EXPECT_GT(ke, 0.05);
+}
+
+}  // namespace

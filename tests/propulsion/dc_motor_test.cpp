@@ -104,9 +104,14 @@ TEST(MalpicaDcMotor, DeclaresItsStateReferencesAndDriveInertia) {
   EXPECT_NO_THROW(h.RefIndex("rotor1.torque"));
   // drive_inertia = J r² = 1e-4 · 2² = 4e-4 kg m² (hand); one multiplication of
   // exact-ish decimals, so rounding only (1e-18 kg m²).
-  ASSERT_EQ(m->num_params(), 1);
+  // Then every model parameter as a tunable parameter "motor1.<name>" (SI), so
+  // that a trim may free one: Ke, Ra, B, J, gear_ratio (the plugin's table).
+  ASSERT_EQ(m->num_params(), 6);
   EXPECT_EQ(m->params()[0].name, "motor1.drive_inertia");
   EXPECT_NEAR(m->params()[0].value, 4e-4, 1e-18);
+  EXPECT_EQ(m->params()[1].name, "motor1.Ke");
+  EXPECT_EQ(m->params()[5].name, "motor1.gear_ratio");
+  EXPECT_EQ(m->params()[5].value, 2.0);  // the configured gear ratio, exactly
 }
 
 TEST(MalpicaDcMotor, SteadySpeedAndCurrentMatchTheClosedForm) {
@@ -439,9 +444,11 @@ TEST(DcMotorInductance, OwnsTheArmatureCurrentAsASecondState) {
   EXPECT_EQ(m->states()[1].name, "motor1.current");
   EXPECT_EQ(m->states()[1].unit, "A");
   EXPECT_EQ(m->states()[1].kind, colibri::StateKind::kDifferential);
-  // Same drive inertia parameter as malpica: J r² = 4e-4 kg m².
-  ASSERT_EQ(m->num_params(), 1);
+  // Same drive inertia parameter as malpica: J r² = 4e-4 kg m², then its six
+  // model parameters (Ke, Ra, La, B, J, gear_ratio) as tunable parameters.
+  ASSERT_EQ(m->num_params(), 7);
   EXPECT_NEAR(m->params()[0].value, 4e-4, 1e-18);
+  EXPECT_EQ(m->params()[3].name, "motor1.La");
 }
 
 TEST(DcMotorInductance, SteadyStateEqualsMalpicas) {
@@ -485,9 +492,14 @@ TEST(DcMotorInductance, JacobiansMatchFiniteDifferences) {
       const Eigen::MatrixXd fd = h.FiniteDifferenceJacobian(1e-6, outputs);
       ASSERT_EQ(exact.rows(), fd.rows());
       ASSERT_EQ(exact.cols(), fd.cols());
+      // The parameter columns (Ke, Ra, ... are tunable) are not bilinear: the
+      // current (V − Ke r Ω)/Ra is 1/Ra, so the truncation error of a central
+      // difference is |f|·(h/Ra)², with h = 1e-6 and Ra = 0.05: ≈ 4e-10 of the
+      // entry (entries reach ~7e3). Hence 1e-7 absolute, or 1e-8 relative for
+      // the large entries.
       for (int i = 0; i < exact.rows(); ++i)
         for (int j = 0; j < exact.cols(); ++j)
-          EXPECT_NEAR(exact(i, j), fd(i, j), 1e-7)
+          EXPECT_NEAR(exact(i, j), fd(i, j), std::max(1e-7, 1e-8 * std::abs(fd(i, j))))
               << b.type_name() << (outputs ? " output " : " row ") << i << " column " << j;
       // Not trivially zero: the Jacobian has the I_tot and the voltage entries.
       EXPECT_GT(exact.cwiseAbs().maxCoeff(), 1e-3);

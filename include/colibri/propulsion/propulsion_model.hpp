@@ -13,6 +13,12 @@
 /// it, so that the rotor block alone owns the angular momentum of everything
 /// spinning with Ω, (I_r + J r²) Ω, and its drive reaction on the airframe.
 ///
+/// Every declared model parameter is also a tunable parameter of the block,
+/// `<name>.<parameter>` (SI), so that a trim may solve for one — the report
+/// chose its notional motor parameters so that the stand trimmed at exactly
+/// 2500 RPM (`colibri trim ... --target rotor1.rpm=2500 --free motor1.Ke`).
+/// Read them in the residual with `in.p(ParamSlot("Ke"))`.
+///
 /// Models are written against this class and loaded from shared-library
 /// plugins (colibri/plugin/register_plugin.hpp, docs/plugins.md) or linked in.
 
@@ -64,6 +70,8 @@ class PropulsionModel : public Block {
  protected:
   /// SI value of a parameter (its default if optional and absent).
   double Param(const char* name) const;
+  /// Local index (for `in.p(...)`) of a declared model parameter.
+  int ParamSlot(const char* name) const;
   /// Throws ConfigError "<where>: <model> '<name>': <what>".
   [[noreturn]] void Fail(const std::string& what) const;
 
