@@ -52,7 +52,7 @@ class EscBrushlessMotor final : public colibri::PropulsionModel {
   }
 
   explicit EscBrushlessMotor(const colibri::PropulsionConfig& c)
-      : PropulsionModel(c, "esc_brushless_motor", Parameters(), Given(c, "J", 0.0)),
+      : PropulsionModel(c, "esc_brushless_motor", Parameters(), c.Get("J", 0.0)),
         ke_(Param("Ke")), rm_(Param("Rm")), tau_(Param("tau")), ke_slot_(ParamSlot("Ke")),
         rm_slot_(ParamSlot("Rm")), tau_slot_(ParamSlot("tau")) {
     if (!(ke_ > 0.0)) Fail("Ke must be > 0 V*s/rad");
@@ -100,12 +100,6 @@ class EscBrushlessMotor final : public colibri::PropulsionModel {
   COLIBRI_AUTODIFF_BLOCK()
 
  private:
-  // A parameter's given SI value, for the base-class constructor (which runs
-  // before Param() is available).
-  static double Given(const colibri::PropulsionConfig& c, const char* k, double def) {
-    const auto it = c.params.find(k);
-    return it == c.params.end() ? def : it->second;
-  }
   double ke_, rm_, tau_;
   int ke_slot_, rm_slot_, tau_slot_;  // local indices of the tunable parameters
   int esc_voltage_ = 1;

@@ -28,7 +28,8 @@ class DcMotorInductance final : public colibri::PropulsionModel {
   }
 
   explicit DcMotorInductance(const colibri::PropulsionConfig& c)
-      : PropulsionModel(c, "dc_motor_inductance", Parameters(), DriveInertia(c)),
+      : PropulsionModel(c, "dc_motor_inductance", Parameters(),
+                        c.Get("J", 0.0) * c.Get("gear_ratio", 1.0) * c.Get("gear_ratio", 1.0)),
         ke_(Param("Ke")), ra_(Param("Ra")), la_(Param("La")), b_(Param("B")),
         gear_(Param("gear_ratio")), ke_slot_(ParamSlot("Ke")), ra_slot_(ParamSlot("Ra")),
         la_slot_(ParamSlot("La")), b_slot_(ParamSlot("B")), gear_slot_(ParamSlot("gear_ratio")) {
@@ -71,13 +72,6 @@ class DcMotorInductance final : public colibri::PropulsionModel {
 
   COLIBRI_AUTODIFF_BLOCK()
 
-  static double DriveInertia(const colibri::PropulsionConfig& c) {
-    auto get = [&](const char* k, double d) {
-      auto it = c.params.find(k);
-      return it == c.params.end() ? d : it->second;
-    };
-    return get("J", 0.0) * get("gear_ratio", 1.0) * get("gear_ratio", 1.0);
-  }
   double ke_, ra_, la_, b_, gear_;  // configured values (validation, scales)
   int ke_slot_, ra_slot_, la_slot_, b_slot_, gear_slot_;
   int current_ = 1;

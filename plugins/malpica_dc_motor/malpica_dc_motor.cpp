@@ -41,7 +41,7 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
 
   explicit MalpicaDcMotor(const colibri::PropulsionConfig& c)
       : PropulsionModel(c, "malpica_dc_motor", Parameters(),
-                        Value(c, "J", 0.0) * Value(c, "gear_ratio", 1.0) * Value(c, "gear_ratio", 1.0)),
+                        c.Get("J", 0.0) * c.Get("gear_ratio", 1.0) * c.Get("gear_ratio", 1.0)),
         ke_(Param("Ke")), ra_(Param("Ra")), b_(Param("B")), gear_(Param("gear_ratio")),
         ke_slot_(ParamSlot("Ke")), ra_slot_(ParamSlot("Ra")), b_slot_(ParamSlot("B")),
         gear_slot_(ParamSlot("gear_ratio")) {
@@ -83,10 +83,6 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
 
   COLIBRI_AUTODIFF_BLOCK()
 
-  static double Value(const colibri::PropulsionConfig& c, const char* k, double def) {
-    auto it = c.params.find(k);
-    return it == c.params.end() ? def : it->second;
-  }
   double ke_, ra_, b_, gear_;  // configured values (validation, scales)
   int ke_slot_, ra_slot_, b_slot_, gear_slot_;
 };

@@ -50,6 +50,13 @@ struct PropulsionConfig {
   std::string input;          ///< input signal; empty means "<name>.voltage"
   std::map<std::string, double> params;  ///< SI values by parameter name
   std::string where;          ///< "file:line: <element>" of the declaration, if any
+
+  /// A parameter's given SI value, or `otherwise` (for the arguments of the
+  /// PropulsionModel constructor, which runs before Param() is available).
+  double Get(const std::string& key, double otherwise) const {
+    auto it = params.find(key);
+    return it == params.end() ? otherwise : it->second;
+  }
 };
 
 class PropulsionModel : public Block {
