@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <functional>
+#include <mutex>
 
 #include "colibri/core/errors.hpp"
 #include "internal.hpp"
@@ -51,6 +52,9 @@ UrdfData ReadUrdf(const std::string& xml, const std::string& file, const std::st
   };
   urdf::ModelInterfaceSharedPtr model;
   {
+    // console_bridge's handler is process-wide: one parse at a time swaps it.
+    static std::mutex console_mutex;
+    const std::lock_guard<std::mutex> lock(console_mutex);
     console_bridge::useOutputHandler(&keep);
     const Restore restore;
     model = urdf::parseURDF(xml);

@@ -16,6 +16,8 @@
 // where they are used.
 
 #include <gtest/gtest.h>
+
+#include <thread>
 #include <unistd.h>
 
 #include <algorithm>
@@ -1932,3 +1934,22 @@ TEST_F(FormatReference, EveryDocumentedNameIsUsedByAGoodFile) {
 
 }  // namespace
 }  // namespace colibri
+
+namespace {
+
+// Descriptions may be parsed from several threads at once (urdfdom reports
+// through a process-wide console handler, which the parser swaps under a
+// lock): four threads parse the example quadrotor and all get the same mass.
+TEST(ParseConcurrently, FourThreadsParseTheExample) {
+  const std::string file = std::string(COLIBRI_SOURCE_DIR) + "/examples/quadrotor/quadrotor.urdf";
+  double mass[4] = {0, 0, 0, 0};
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int n = 0; n < 20; ++n) mass[k] = colibri::ParseAircraftFile(file).body.mass;
+    });
+  for (auto& t : threads) t.join();
+  for (double m : mass) EXPECT_EQ(m, 1.5);  // examples/quadrotor/quadrotor.urdf base_link mass
+}
+
+}  // namespace

@@ -223,3 +223,4 @@ TEST(Units, AcceptedUnitsListsEverySpellingAndEachIsAccepted) {
 
 }  // namespace
 }  // namespace colibri
+
