@@ -31,7 +31,6 @@ RigidBody::RigidBody(RigidBodyConfig config) : Block(config.name), config_(std::
     throw ConfigError(n + ": the principal moments of inertia violate the triangle inequality");
   if ((config_.drag_area.array() < 0.0).any())
     throw ConfigError(n + ": drag areas must be >= 0");
-  inertia_inv_ = i.inverse();
 
   const double g = 9.80665;
   const double iscale = i.diagonal().maxCoeff();

@@ -99,7 +99,6 @@ class DiskRotor final : public Block {
   double solidity() const { return sigma_; }
 
   /// Local state indices.
-  int lambda_index() const { return 0; }
   int thrust_index() const { return thrust_; }
 
   template <typename T>

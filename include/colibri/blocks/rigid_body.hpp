@@ -71,7 +71,6 @@ class RigidBody final : public Block {
   COLIBRI_AUTODIFF_BLOCK()
 
   RigidBodyConfig config_;
-  Eigen::Matrix3d inertia_inv_;
   int first_load_ref_ = 0;
 };
 

@@ -38,12 +38,6 @@ T IsaDensity(const T& h, double delta_t) {
   return p / (IsaConstants::kGasConstant * (t_std + delta_t));
 }
 
-/// Speed of sound [m/s] at altitude h for an ISA day offset by delta_t.
-inline double IsaSpeedOfSound(double h, double delta_t) {
-  const double temp = IsaConstants::kSeaLevelTemperature - IsaConstants::kLapseRate * h + delta_t;
-  return std::sqrt(1.4 * IsaConstants::kGasConstant * temp);
-}
-
 /// Everything about the world that is not a state: gravity, atmosphere, wind.
 struct Environment {
   double gravity = IsaConstants::kStandardGravity;  ///< m/s², along +z of NED
