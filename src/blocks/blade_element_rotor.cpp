@@ -216,6 +216,7 @@ BladeElementRotor::BladeElementRotor(BladeElementRotorConfig config)
     (void)k;
   }
 
+  DeclareSpeedState(c);
   DeclareRotorInputs(c, c.flap == FlapModel::kHinged && c.body_accelerations);
   DeclareRotorOutputs(" (thrust-weighted)");
   DeclareOutput({n + ".beta0", "rad", "coning, multiblade (1/Nb) sum beta_k"});

@@ -106,6 +106,7 @@ DiskRotor::DiskRotor(DiskRotorConfig config) : RotorBlock(config.name), config_(
     alg(std::string("M") + axes[i], "N m", m0[i], mref, mref,
         "moment about the CG, body axes (includes drive reaction and gyroscopic moment)");
 
+  DeclareSpeedState(c);
   DeclareRotorInputs(c, c.flap == FlapModel::kHinged && c.body_accelerations);
   DeclareRotorOutputs("");
 }

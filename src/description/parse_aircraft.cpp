@@ -268,7 +268,9 @@ const std::vector<ParamSpecXml>& BladeRotorTable() {
 }
 
 const std::vector<ParamSpecXml>& SpeedTable() {
-  static const std::vector<ParamSpecXml> t = {{"omega", Dimension::kAngularVelocity, true, 0}};
+  // time_constant: the speed loop of mode "control" (rotor_common.hpp).
+  static const std::vector<ParamSpecXml> t = {{"omega", Dimension::kAngularVelocity, true, 0},
+                                              {"time_constant", Dimension::kTime, false, 0.02}};
   return t;
 }
 
@@ -566,6 +568,13 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
   RequireRange(*spc, sp, sparams, "omega", omega > 0.0, "must be > 0 rad/s");
   const std::string mode = RequireAttribute(*spc, sp, "mode", "constant, control");
   const bool squared = BoolAttribute(*spc, sp, "squared", false);
+  const auto tau = sparams.find("time_constant");
+  if (tau != sparams.end() && mode != "control")
+    Fail(*spc, tau->second.element,
+         "parameter 'time_constant' (the speed loop) applies to speed mode 'control' only");
+  if (mode == "control")
+    RequireRange(*spc, sp, sparams, "time_constant", Get(sparams, SpeedTable(), "time_constant") > 0.0,
+                 "must be > 0 s (the speed loop exchanges the rotor's angular momentum with the airframe)");
   if (mode == "constant") {
     if (sp->Attribute("effector") || squared)
       Fail(*spc, sp, "a constant-speed rotor takes no effector");
@@ -574,6 +583,7 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
     const std::string eff = OptionalAttribute(sp, "effector",
                                               r.name + (squared ? ".omega_squared" : ".omega"));
     r.speed = SpeedSource::Control(eff, omega, squared);
+    r.speed.time_constant = Get(sparams, SpeedTable(), "time_constant");
   } else if (mode == "state") {
     if (sp->Attribute("effector") || squared)
       Fail(*spc, sp, "a rotor whose speed is a propulsion state takes no effector (the mixer drives the propulsion input)");

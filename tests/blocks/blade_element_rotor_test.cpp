@@ -800,8 +800,15 @@ TEST(BladeElementRotor, RefusesSpeedsBelowTheMinimumAndDeclaresItsClock) {
   c.speed = SpeedSource::Control("mixer.omega", kOmega);
   const BladeElementRotor rotor(c);
   BlockHarness h(rotor, Air());
-  h.SetRef("mixer.omega", 0.04 * kOmega);  // default minimum: 5 % of nominal
+  // Default minimum: 5 % of nominal, on the commanded speed (the speed loop's
+  // input) and on the rotor's own speed state alike (rotor_common.hpp).
+  h.SetRef("mixer.omega", 0.04 * kOmega);
+  COLIBRI_EXPECT_THROW_WITH(h.Residual(), ModelError, "rotor: commanded rotor speed",
+                            "below the minimum");
+  h.SetRef("mixer.omega", kOmega);
+  h.SetState("rotor.speed", 0.04 * kOmega);
   COLIBRI_EXPECT_THROW_WITH(h.Residual(), ModelError, "rotor: rotor speed", "below the minimum");
+  h.SetState("rotor.speed", kOmega);
   // State declarations the periodic solvers rely on (block.hpp).
   const auto& s = rotor.states();
   EXPECT_EQ(s[0].name, "rotor.psi");
@@ -816,12 +823,26 @@ TEST(BladeElementRotor, RefusesSpeedsBelowTheMinimumAndDeclaresItsClock) {
   }
   EXPECT_EQ(s[rotor.lambda_index()].name, "rotor.lambda_i");
   EXPECT_EQ(s[rotor.lambda_index()].kind, colibri::StateKind::kAlgebraic);
-  // ψ's row is exactly ψ̇ − Ω: unit coefficient on ψ̇, −1 on the speed.
-  h.SetRef("mixer.omega", kOmega);
+  // In speed mode control the speed is the rotor's own speed-loop state, the
+  // last one it declares.
+  const int ns = rotor.num_states();
+  EXPECT_EQ(s[ns - 1].name, "rotor.speed");
+  EXPECT_EQ(s[ns - 1].kind, colibri::StateKind::kDifferential);
+  // ψ's row is exactly ψ̇ − Ω: unit coefficient on ψ̇, −1 on the speed state
+  // (local column ns + its index), nothing else.
   const Eigen::MatrixXd j = h.Jacobian();
+  const int speed_col = ns + (ns - 1);
   EXPECT_EQ(j(0, 0), 1.0);
-  EXPECT_EQ(j(0, rotor.local_size() - 1), -1.0);  // the speed is the last reference here
-  for (int k = 1; k < rotor.local_size() - 1; ++k) EXPECT_EQ(j(0, k), 0.0) << k;
+  EXPECT_EQ(j(0, speed_col), -1.0);
+  for (int k = 1; k < rotor.local_size(); ++k)
+    if (k != speed_col) {
+      EXPECT_EQ(j(0, k), 0.0) << k;
+    }
+  // The speed-loop row τ Ω̇ + Ω − Ω_c: τ on Ω̇, 1 on Ω, −1 on the command (the
+  // last reference here), τ = 0.02 s by default (SpeedSource::time_constant).
+  EXPECT_EQ(j(ns - 1, ns - 1), 0.02);
+  EXPECT_EQ(j(ns - 1, speed_col), 1.0);
+  EXPECT_EQ(j(ns - 1, rotor.local_size() - 1), -1.0);
 }
 
 }  // namespace

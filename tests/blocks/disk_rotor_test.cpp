@@ -949,8 +949,14 @@ TEST(DiskRotorOutputs, RefuseSpeedBelowMinimum) {
   r.chord = 0.02;
   const colibri::DiskRotor rotor(r);
   colibri::testing::BlockHarness h(rotor);
-  h.SetRef("rotor.omega_squared", -1.0);
+  // The outputs read the rotor's own speed (the speed-loop state in mode
+  // control); the residual also checks the command.
+  h.SetRef("rotor.omega_squared", 600.0 * 600.0);
+  h.SetState("rotor.speed", -1.0);
   EXPECT_THROW(h.Outputs(), colibri::ModelError);
+  h.SetState("rotor.speed", 600.0);
+  h.SetRef("rotor.omega_squared", -1.0);
+  EXPECT_THROW(h.Residual(), colibri::ModelError);
 }
 
 }  // namespace

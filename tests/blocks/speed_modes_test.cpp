@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "colibri/colibri.hpp"
 #include "support/matchers.hpp"
 
@@ -118,8 +120,12 @@ TEST(SpeedModes, StateModeCarriesTheDriveInertia) {
   // Residual of that row at the trimmed states (Ω, hence Q_A, unchanged):
   // Mz_state − (Q_A + I_r Ω̇) = −I_r Ω̇ = −0.04 N m (to rounding of ~1e-17 N m).
   EXPECT_NEAR(ac->Residual(op)[mz], -2e-5 * 2000.0, 1e-14);
-  // The control-mode rotor has no Ω̇ coupling at all (neglected by design).
+  // The control-mode rotor's reaction reads its own speed-loop state's
+  // derivative (rotor_common.hpp), not the lag's: ∂F/∂Ω̇_rm = −I_r exactly.
   EXPECT_EQ(j.dxdot(ac->StateIndex("rm.Mz"), wdot), 0.0);
+  EXPECT_NEAR(j.dxdot(ac->StateIndex("rm.Mz"), ac->StateIndex("rm.speed")), -2e-5, 1e-18);
+  // The constant-speed rotor has Ω̇ = 0 by definition: no coupling.
+  EXPECT_EQ(j.dxdot(ac->StateIndex("rc.Mz"), wdot), 0.0);
 }
 
 TEST(SpeedModes, LinearModelHasExactlyTheStateSpeed) {
@@ -128,11 +134,20 @@ TEST(SpeedModes, LinearModelHasExactlyTheStateSpeed) {
   spec.fixed = {"motor.command", "col"};
   const colibri::TrimResult t = colibri::Trim(*ac, spec);
   const colibri::LinearModel lm = colibri::Linearize(*ac, t.op);
-  // On the stand the body is clamped: the only differential state is the lag's Ω.
-  ASSERT_EQ(lm.states.size(), 1u);
-  EXPECT_EQ(lm.states[0], "motor.omega");
-  // Its pole is −1/τ (the rotor torque does not load this lag model).
-  EXPECT_NEAR(lm.A(0, 0), -1.0 / kTau, 1e-12);
+  // On the stand the body is clamped: the differential states are the lag's Ω
+  // and the control-mode rotor's speed-loop state (rotor_common.hpp).
+  ASSERT_EQ(lm.states.size(), 2u);
+  const long iw = std::find(lm.states.begin(), lm.states.end(), "motor.omega") - lm.states.begin();
+  const long is = std::find(lm.states.begin(), lm.states.end(), "rm.speed") - lm.states.begin();
+  ASSERT_LT(iw, 2);
+  ASSERT_LT(is, 2);
+  // Poles −1/τ and −1/τ_Ω (0.02 s, the default): neither row is loaded by the
+  // rotor torque (the lag model has none; the speed loop has none by design),
+  // and they do not couple. Exact Jacobians: to rounding.
+  EXPECT_NEAR(lm.A(iw, iw), -1.0 / kTau, 1e-12);
+  EXPECT_NEAR(lm.A(is, is), -1.0 / 0.02, 1e-12);
+  EXPECT_EQ(lm.A(iw, is), 0.0);
+  EXPECT_EQ(lm.A(is, iw), 0.0);
 }
 
 }  // namespace

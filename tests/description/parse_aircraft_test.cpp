@@ -496,6 +496,7 @@ TEST_F(GoodFiles, EverythingFileGivesEveryValueInSi) {
   EXPECT_EQ(t.speed.signal, "tail.w2");
   EXPECT_TRUE(t.speed.squared);
   EXPECT_NEAR(t.speed.omega, 2000.0 * kPi / 30.0, kTight * 300);  // ≈ 209.4 rad/s
+  EXPECT_NEAR(t.speed.time_constant, 0.035, kTight);  // 35 ms, the speed loop
   // Tail mount rolled 90° about x: thrust −z_L = −(0, −sin 90°, cos 90°) = (0, 1, 0),
   // to the right. cos(π/2) in doubles is 6e-17: compared at 1e-15.
   const Eigen::Vector3d thrust = -t.orientation.col(2);
@@ -534,6 +535,9 @@ TEST_F(GoodFiles, EverythingFileGivesEveryValueInSi) {
   auto ac = LoadAircraft((kData / "everything.urdf").string());
   EXPECT_GE(ac->FindState("main.beta0"), 0);  // hinged: flapping states
   EXPECT_GE(ac->FindState("tail.w2"), 0);     // the mixer's effector
+  EXPECT_GE(ac->FindState("tail.speed"), 0);  // the speed loop's state
+  ASSERT_GE(ac->FindParam("tail.speed_time_constant"), 0);
+  EXPECT_NEAR(ac->DefaultParams()[ac->FindParam("tail.speed_time_constant")], 0.035, kTight);
   ASSERT_GE(ac->FindParam("aug.engage"), 0);
   EXPECT_EQ(ac->DefaultParams()[ac->FindParam("aug.engage")], 0.0);  // engaged="false"
 }
@@ -1428,6 +1432,30 @@ TEST_F(Validation, ConstantSpeedWithAnEffector) {
   const std::string at = At(path, xml, "<colibri:speed");
   COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(), "<colibri:speed>",
                             "constant-speed rotor takes no effector");
+}
+
+// The speed loop's time constant (rotor_common.hpp) belongs to mode control
+// and must be positive: a zero would drop the rotor's angular momentum
+// exchange with the airframe that the loop exists for.
+TEST_F(Validation, SpeedTimeConstantOnlyInControlModeAndPositive) {
+  const std::string omega = "<colibri:param name=\"omega\" value=\"600\" unit=\"rad/s\"/>";
+  const std::string tau = "<colibri:param name=\"time_constant\" value=\"0.03\" unit=\"s\"/>";
+  {
+    const std::string xml = Replace(kBase, omega, omega + tau);
+    const std::string path = Write("a.urdf", xml);
+    const std::string at = At(path, xml, "name=\"time_constant\"");
+    COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+                              "'time_constant'", "speed mode 'control' only");
+  }
+  {
+    const std::string from = "<colibri:param name=\"omega\" value=\"600\"/>\n    </colibri:speed>\n  </colibri:rotor>\n  <colibri:rotor name=\"lower\"";
+    const std::string xml = Replace(kMixed, from,
+        "<colibri:param name=\"omega\" value=\"600\"/><colibri:param name=\"time_constant\" value=\"0\" unit=\"ms\"/>\n    </colibri:speed>\n  </colibri:rotor>\n  <colibri:rotor name=\"lower\"");
+    const std::string path = Write("b.urdf", xml);
+    const std::string at = At(path, xml, "name=\"time_constant\"");
+    COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+                              "'time_constant' must be > 0 s");
+  }
 }
 
 TEST_F(Validation, BadBooleanAttribute) {

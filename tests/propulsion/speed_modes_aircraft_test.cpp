@@ -204,8 +204,10 @@ TEST_F(MixedSpeedModes, LinearModelHasExactlyTheStateSpeed) {
   ASSERT_TRUE(trim_.converged) << trim_.message;
   const colibri::Aircraft& ac = *ac_;
   const colibri::LinearModel lm = colibri::Linearize(ac, trim_.op);
-  // 12 rigid-body states plus the motor speed; no other speed state.
-  EXPECT_EQ(lm.states.size(), 13u);
+  // 12 rigid-body states, the motor speed, and the speed-loop states of the
+  // two control-mode rotors (rotor1.speed, rotor2.speed: rotor_common.hpp);
+  // the constant-speed rotor adds none.
+  EXPECT_EQ(lm.states.size(), 15u);
   const auto has = [&](const std::string& n) {
     return std::find(lm.states.begin(), lm.states.end(), n) != lm.states.end();
   };
@@ -213,7 +215,10 @@ TEST_F(MixedSpeedModes, LinearModelHasExactlyTheStateSpeed) {
   int speed_states = 0;
   for (const auto& s : lm.states)
     if (s.size() >= 6 && s.compare(s.size() - 6, 6, ".omega") == 0) ++speed_states;
-  EXPECT_EQ(speed_states, 1) << "only the state rotor's speed is a state of the linear model";
+  EXPECT_EQ(speed_states, 1) << "only the state rotor's motor speed is an .omega state";
+  EXPECT_TRUE(has("rotor1.speed"));
+  EXPECT_TRUE(has("rotor2.speed"));
+  EXPECT_FALSE(has("rotor3.speed"));
   EXPECT_FALSE(has("rotor1.omega"));
   EXPECT_FALSE(has("rotor2.omega"));
   EXPECT_FALSE(has("rotor3.omega"));

@@ -131,17 +131,29 @@ TEST(ConsistencyCollective, StepSettlesOnTheClimbTrim) {
 }
 
 // The trims against the linear model: with ρ fixed the heave row decouples in
-// hover (ẇ = Z_w w + Z_col δcol, w enters nothing but ż), so the linear
-// steady climb is −Δw = (Z_col/Z_w) δcol. The re-trim is the exact steady
-// state; their difference is second order in δcol, so halving δcol must cut
-// it about fourfold.
+// hover from everything but the rotors' speed loops (ẇ = Z_w w + Σ Z_Ωk ΔΩ_k,
+// τ Ω̇_k = −ΔΩ_k + K_col δcol; w enters nothing but ż), so the linear steady
+// climb solves that subsystem with ẋ = 0: x_s = −A_s⁻¹ B_s δcol. The re-trim
+// is the exact steady state; their difference is second order in δcol, so
+// halving δcol must cut it about fourfold.
 TEST(ConsistencyCollective, ClimbTrimsAgreeWithTheLinearModelToFirstOrder) {
   auto ac = FixedDensityQuadrotor();
   const colibri::TrimResult hover = HoverTrim(*ac);
   const colibri::LinearModel lm = colibri::Linearize(*ac, hover.op);
   const auto w = std::find(lm.states.begin(), lm.states.end(), "body.w") - lm.states.begin();
   const auto c = std::find(lm.inputs.begin(), lm.inputs.end(), "col") - lm.inputs.begin();
-  const double gain = lm.B(w, c) / lm.A(w, w);  // climb rate per unit col
+  std::vector<long> sub = {w};
+  for (int k = 1; k <= 4; ++k)
+    sub.push_back(std::find(lm.states.begin(), lm.states.end(),
+                            "rotor" + std::to_string(k) + ".speed") - lm.states.begin());
+  Eigen::MatrixXd a_s(5, 5);
+  Eigen::VectorXd b_s(5);
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_LT(sub[i], static_cast<long>(lm.states.size()));
+    b_s[i] = lm.B(sub[i], c);
+    for (int j = 0; j < 5; ++j) a_s(i, j) = lm.A(sub[i], sub[j]);
+  }
+  const double gain = (a_s.lu().solve(b_s))[0];  // −Δw per unit col: climb rate
   const int iz = ac->StateIndex("body.z");
   double err[2];
   const double dcol[2] = {0.04, 0.02};

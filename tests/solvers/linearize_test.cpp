@@ -463,13 +463,22 @@ TEST(LinearizeStructure, OutputRows) {
   const double hq = 1e-4;
   const double dt_dq = (thrust_with(sq, -1, hq) - thrust_with(sq, -1, -hq)) / (2 * hq);
   EXPECT_NEAR(lm.C(1, Index(lm.states, "body.q")), dt_dq, 2e-7 * std::abs(dt_dq));
-  // col: 1e-4 of input = 0.01 rad/s of rotor speed, (δΩ/Ω)² ~ 1e-10; same
-  // tolerance (observed 2e-11).
+  // The rotor's speed (its speed-loop state rotor1.speed, rotor_common.hpp):
+  // h = 0.01 rad/s, (δΩ/Ω)² ~ 3e-10; same tolerance. The thrust follows Ω,
+  // ∂T/∂Ω ≈ 2T/Ω = 2 · 3.8/620 ≈ 0.012 N s/rad.
+  const int sw1 = ac->StateIndex("rotor1.speed");
+  const double hs = 1e-2;
+  const double dt_ds = (thrust_with(sw1, -1, hs) - thrust_with(sw1, -1, -hs)) / (2 * hs);
+  EXPECT_NEAR(lm.C(1, Index(lm.states, "rotor1.speed")), dt_ds, 2e-7 * std::abs(dt_ds));
+  EXPECT_GT(dt_ds, 0.008);  // > 2/3 of the 2T/Ω estimate (the inflow takes part)
+  // col: the input reaches the thrust only through the speed loop, whose state
+  // does not jump: ∂T/∂col at held states is zero (the completion holds
+  // rotor1.speed), and so is D. Central difference of an exactly flat function.
   const int icol = ac->InputIndex("col");
   const double hc = 1e-4;
   const double dt_dcol = (thrust_with(-1, icol, hc) - thrust_with(-1, icol, -hc)) / (2 * hc);
-  EXPECT_NEAR(lm.D(1, Index(lm.inputs, "col")), dt_dcol, 2e-7 * std::abs(dt_dcol));
-  EXPECT_GT(std::abs(dt_dcol), 1.0);  // ~2T/Ω · 100 rad/s per unit ≈ 1.2 N
+  EXPECT_NEAR(dt_dcol, 0.0, 1e-9);
+  EXPECT_NEAR(lm.D(1, Index(lm.inputs, "col")), 0.0, 1e-12);
 
   // The effector state rotor2.omega = 620 + 100 col − 50 lat − 50 lon + 50 ped
   // (rear-left ccw rotor) − SAS feedback: D is the mixer row (through the SAS,

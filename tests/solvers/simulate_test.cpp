@@ -250,9 +250,9 @@ TEST(SimulateRotor, DriveReactionYawsCcwNoseRightAndCwNoseLeft) {
 // 5. Differential RPM on the quadrotor without SAS.
 // ---------------------------------------------------------------------------
 
-TEST(SimulateQuadrotor, PedalStepYawRateFollowsTheTorqueDifference) {
+TEST(SimulateQuadrotor, PedalStepYawRateFollowsTheAngularMomentumBalance) {
   quadrotor::Options opt;
-  opt.sas = false;  // the bare mixer: ped drives the rotor speeds directly
+  opt.sas = false;  // the bare mixer: ped drives the commanded rotor speeds directly
   auto ac = quadrotor::Build(opt);
   const TrimResult h = HoverTrim(*ac);
   const double ped = 0.2;  // ±50 · 0.2 = ±10 rad/s, far inside the 150–1200 rad/s limits
@@ -261,48 +261,73 @@ TEST(SimulateQuadrotor, PedalStepYawRateFollowsTheTorqueDifference) {
   step.kind = InputSignal::Kind::kStep;
   step.amplitude = ped;
   step.start = 0.0;  // at the initial time: the consistent initial point has it
-  const double t_end = 0.05;
-  const TimeHistory th = Simulate(*ac, h.op, {step}, Tight(t_end, 0.01));
+  const double t_end = 0.05, dt = 5e-4;
+  const TimeHistory th = Simulate(*ac, h.op, {step}, Tight(t_end, dt));
+  const long n = static_cast<long>(th.time.size());
+  ASSERT_EQ(n, 101);
   const double sense[5] = {0.0, +1.0, +1.0, -1.0, -1.0};  // rotors 1, 2 ccw; 3, 4 cw
-  double dn = 0.0;
+  const double izz = 0.055, ir = opt.rotor_inertia;
+  // The commanded speeds jump (mixer row, exact after IDACalcIC's Newton:
+  // 1e-6 rad/s is above the Newton tolerance 1.2e-7); the rotors' own speeds
+  // do not: they follow through the speed loop (rotor_common.hpp).
   for (int k = 1; k <= 4; ++k) {
-    const int io = ac->StateIndex(Rotor(k) + ".omega"), iq = ac->StateIndex(Rotor(k) + ".torque");
-    // Mixer row (unsaturated): Ω = Ω_trim ± 50 · ped. The row is linear in its
-    // unknowns and IDACalcIC's Newton uses the exact Jacobian, so it holds to
-    // round-off (~1e-13 rad/s) after the first iteration; 1e-6 rad/s is generous
-    // (it is even above the Newton tolerance, rtol |Ω| + atol · 620 ≈ 1.2e-7).
-    EXPECT_NEAR(th.x(0, io), h.op.x[io] + sense[k] * quadrotor::kSpeedPerUnit * ped, 1e-6)
-        << Rotor(k);
-    // ccw faster needs more torque, cw slower less.
-    EXPECT_GT(sense[k] * (th.x(0, iq) - h.op.x[iq]), 0.0) << Rotor(k);
-    // Yaw moment of rotor k: s_k Q_k (the drive reaction). In control mode the
-    // I_r Ω̇ term is neglected by design, so the speed step adds no impulse.
-    dn += sense[k] * (th.x(0, iq) - h.op.x[iq]);
+    const int ic = ac->StateIndex(Rotor(k) + ".omega"), is = ac->StateIndex(Rotor(k) + ".speed");
+    EXPECT_NEAR(th.x(0, ic), h.op.x[ic] + sense[k] * quadrotor::kSpeedPerUnit * ped, 1e-6);
+    EXPECT_NEAR(th.x(0, is), h.op.x[is], 1e-6);
   }
-  // The rotor yaw moments sum to dn (the trim sum is zero): the in-plane forces
-  // of an axial rotor vanish, so x F_y − y F_x adds nothing. The difference of
-  // the Mz row and s_k times the torque row is linear in the states Mz_k, Q_k
-  // (the nonlinear blade torque cancels), so Newton satisfies Mz_k = s_k Q_k to
-  // round-off: compared at 1e-9 relative.
-  double mz = 0.0;
-  for (int k = 1; k <= 4; ++k) mz += th.x(0, ac->StateIndex(Rotor(k) + ".Mz"));
-  EXPECT_NEAR(mz, dn, 1e-9 * std::abs(dn) + 1e-12);
-
-  // ṙ = ΔN / Izz while r is small. The yaw rate itself changes the moment: the
-  // blades' airspeed is Ω − r (ccw) or Ω + r (cw), so each rotor's torque falls
-  // or rises by 2Q/Ω per rad/s (Q ≈ 0.043 N m, Ω ≈ 625 rad/s: ≈ 1.4e-4 N m s),
-  // and the hubs' tangential motion r · 0.255 m gives in-plane H forces (≈ 1.6 %
-  // of T at 6 m/s edgewise, i.e. ≈ 0.01 N per m/s) with a moment arm of 0.255 m
-  // (≈ 6e-4 N m s): in all a yaw damping D ≈ 4 (1.4e-4 + 6e-4) ≈ 3e-3 N m s.
-  // Over t it lowers r by the fraction D t / (2 Izz) = 3e-3 · 0.05 / 0.11
-  // ≈ 1.4e-3. Tolerance 5e-3 relative.
-  const double izz = 0.055;
-  const double r_end = th.Series("body.r")[5];
-  ASSERT_DOUBLE_EQ(th.time[5], t_end);
-  EXPECT_GT(r_end, 0.0);  // +ped yaws nose right
-  EXPECT_NEAR(r_end / (dn * t_end / izz), 1.0, 5e-3);
-  // And the damping is there: the response is slightly below the linear ramp.
-  EXPECT_LT(r_end, dn * t_end / izz);
+  // (1) Each rotor's yaw moment about the CG is its drive reaction plus the
+  // moment of its hub force: Mz_k = s_k (Q_k + I_r Ω̇_k) + x_k F_y,k − y_k F_x,k
+  // (rotor_common.hpp; level rotors, so the gyroscopic −ω × h has no z part).
+  // The Mz row is linear in these states and Newton solves it to its
+  // tolerance (~1e-11 N m here). At an output time, though, Ω̇ is the
+  // derivative of IDA's interpolating polynomial, accurate to about the local
+  // error tolerance relative to the speed's rate scale Ω₀/τ = 620/0.02 =
+  // 3.1e4 rad/s²: 1e-8 of it, times I_r, is 7.8e-9 N m (observed ≤ 2.4e-9).
+  std::vector<double> mz_sum(n, 0.0), reaction_sum(n, 0.0);
+  for (long i = 0; i < n; ++i) {
+    for (int k = 1; k <= 4; ++k) {
+      const std::string r = Rotor(k);
+      const double xk = (k == 1 || k == 3) ? quadrotor::kArm : -quadrotor::kArm;
+      const double yk = (k == 1 || k == 4) ? quadrotor::kArm : -quadrotor::kArm;
+      const double q = th.x(i, ac->StateIndex(r + ".torque"));
+      const double wdot = th.xdot(i, ac->StateIndex(r + ".speed"));
+      const double fx = th.x(i, ac->StateIndex(r + ".Fx")), fy = th.x(i, ac->StateIndex(r + ".Fy"));
+      const double mz = th.x(i, ac->StateIndex(r + ".Mz"));
+      EXPECT_NEAR(mz, sense[k] * (q + ir * wdot) + xk * fy - yk * fx, 1e-9 * q + ir * 1e-8 * 3.1e4)
+          << r << " " << i;
+      mz_sum[i] += mz;
+      reaction_sum[i] += sense[k] * ir * wdot;
+    }
+  }
+  // (2) The airframe's yaw balance I_zz ṙ = Σ Mz_k (no yaw moment from the
+  // fuselage drag at the CG, and (I_xx − I_yy) p q = 0): Δr = ∫ Σ Mz dt / I_zz.
+  // Trapezoidal rule on the samples: the integrand varies on the speed loop's
+  // τ = 0.02 s, so its error is about h²/12 ∫|f''| ≈ (5e-4)²/12 · |ΔM|/τ ≈ 1e-6 of
+  // |ΔM| · 1 s, against ∫ ≈ |ΔM| · 0.03 s: 4e-5 relative, plus IDA's
+  // global error (rtol 1e-10). Tolerance 2e-4 relative.
+  const Eigen::VectorXd r = th.Series("body.r");
+  double integral = 0.0, reaction = 0.0;
+  for (long i = 1; i < n; ++i) {
+    integral += 0.5 * dt * (mz_sum[i] + mz_sum[i - 1]);
+    reaction += 0.5 * dt * (reaction_sum[i] + reaction_sum[i - 1]);
+  }
+  EXPECT_GT(r[n - 1], 0.0);  // +ped yaws nose right
+  EXPECT_NEAR(izz * (r[n - 1] - r[0]), integral, 2e-4 * std::abs(integral));
+  // (3) The drive reactions carry the rotors' angular momentum change,
+  // ∫ Σ s_k I_r Ω̇_k dt = I_r Σ s_k ΔΩ_k(t_end): exactly, up to the same
+  // quadrature error. With ΔΩ = 10 (1 − e^{−t/τ}) rad/s on each rotor that is
+  // 4 · 2.5e-5 · 10 · (1 − e^{−2.5}) = 9.2e-4 kg m²/s, i.e. 0.0167 rad/s of
+  // yaw rate — the part the code missed before issue 9, and at 50 ms most of
+  // the response (the torque difference builds up only as the speeds move).
+  double exchanged = 0.0;
+  for (int k = 1; k <= 4; ++k) {
+    const int is = ac->StateIndex(Rotor(k) + ".speed");
+    exchanged += sense[k] * ir * (th.x(n - 1, is) - th.x(0, is));
+  }
+  EXPECT_NEAR(reaction, exchanged, 2e-4 * std::abs(exchanged));
+  EXPECT_NEAR(exchanged, 4 * ir * quadrotor::kSpeedPerUnit * ped * (1.0 - std::exp(-t_end / 0.02)),
+              1e-5 * std::abs(exchanged));  // the loop's exact step response; IDA's error at rtol 1e-10
+  EXPECT_GT(exchanged / (izz * r[n - 1]), 0.5);
 }
 
 // ---------------------------------------------------------------------------

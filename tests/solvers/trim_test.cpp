@@ -685,12 +685,14 @@ TEST(TrimFailure, NonSquareProblems) {
   auto ac = quadrotor::Build();
   TrimSpec extra_free;
   extra_free.free = {"rotor1.theta0"};  // an unknown without an equation
-  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, extra_free), ConfigError, "not square", "57 unknowns",
-                            "56 equations", "Add targets or fix unknowns");
+  // 56 equations before issue 9, plus the speed-loop rows of the four
+  // control-mode rotors (rotor_common.hpp): 60; the unknowns likewise.
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, extra_free), ConfigError, "not square", "61 unknowns",
+                            "60 equations", "Add targets or fix unknowns");
   TrimSpec extra_fixed;
   extra_fixed.fixed = {"col"};  // an equation without an unknown
-  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, extra_fixed), ConfigError, "not square", "55 unknowns",
-                            "56 equations", "Free more unknowns");
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, extra_fixed), ConfigError, "not square", "59 unknowns",
+                            "60 equations", "Free more unknowns");
   TrimSpec extra_target;
   extra_target.targets = {{"rotor1.thrust", 3.0}};
   COLIBRI_EXPECT_THROW_WITH(Trim(*ac, extra_target), ConfigError, "not square");

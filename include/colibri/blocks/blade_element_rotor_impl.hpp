@@ -199,6 +199,7 @@ void BladeElementRotor::Residual(const EvalContext& ctx, const LocalView<T>& in,
   }
   r[psi_] = in.xdot(psi_) - l.omega;
   for (int k = 0; k < num_inflow_; ++k) r[lambda_ + k] = l.inflow[k];
+  SpeedLoopRow(in, r);
   r[thrust_] = in.x(thrust_) - l.thrust;
   r[torque_] = in.x(torque_) - l.torque;
   for (int i = 0; i < 3; ++i) {

@@ -165,6 +165,7 @@ void DiskRotor::Residual(const EvalContext& ctx, const LocalView<T>& in, T* r) c
   for (int k = 0; k < num_inflow_; ++k) r[k] = l.inflow[k];
   if (beta_ >= 0)
     for (int k = 0; k < 3; ++k) r[beta_ + k] = l.flap[k];
+  SpeedLoopRow(in, r);
   r[thrust_] = in.x(thrust_) - l.thrust;
   r[torque_] = in.x(torque_) - l.torque;
   for (int i = 0; i < 3; ++i) {

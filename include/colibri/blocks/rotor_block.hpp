@@ -10,7 +10,8 @@
 /// derivatives of p q r), to the speed signal (and its derivative in mode
 /// `state`), to mixed pitch effectors, to the drive inertia and to the
 /// partner's v0, and the outputs omega, rpm, power, ct, cp, ct_over_sigma and
-/// lambda_i. Hub motion relative to the air is expressed in the hub frame H of
+/// lambda_i; in speed mode `control` the speed-loop state `<rotor>.speed` and
+/// its row τ_Ω Ω̇ + Ω − Ω_c = 0 (rotor_common.hpp). Hub motion relative to the air is expressed in the hub frame H of
 /// rotor_common.hpp (G = R_BL diag(−1, ±1, −1); vectors v_H = Gᵀ v_B,
 /// pseudovectors ω_H = det G · Gᵀ ω_B).
 
@@ -58,6 +59,10 @@ class RotorBlock : public Block {
             "speed modes 'control' and 'state' need the name of the signal that sets Omega");
     require(!(c.speed.squared && c.speed.mode != SpeedMode::kControl),
             "only speed mode 'control' can read an omega_squared effector");
+    require(c.speed.mode != SpeedMode::kControl ||
+                (c.speed.time_constant > 0.0 && std::isfinite(c.speed.time_constant)),
+            "the speed-loop time_constant of speed mode 'control' must be > 0 s (the rotor's "
+            "angular momentum is exchanged with the airframe through it)");
     require(c.position.allFinite() && c.orientation.allFinite(), "pose must be finite");
     require((c.orientation.transpose() * c.orientation - Eigen::Matrix3d::Identity()).norm() <
                     1e-9 &&
@@ -71,6 +76,22 @@ class RotorBlock : public Block {
     det_g_ = c.sense == RotationSense::kCcw ? 1.0 : -1.0;
   }
 
+  /// Speed mode `control`: declares the speed-loop state `<rotor>.speed`
+  /// (call among the states, before DeclareRotorInputs); nothing otherwise.
+  template <class Config>
+  void DeclareSpeedState(const Config& c) {
+    if (c.speed.mode != SpeedMode::kControl) return;
+    StateSpec s;
+    s.name = name() + ".speed";
+    s.unit = "rad/s";
+    s.kind = StateKind::kDifferential;
+    s.initial = c.speed.omega;
+    s.scale = c.speed.omega;
+    s.residual_scale = c.speed.omega;
+    s.description = "rotor speed, reaching the commanded speed through the speed loop";
+    speed_state_ = DeclareState(s);
+  }
+
   /// Declares the shared parameters and references (after the states).
   /// `body_rates`: read d/dt of the body rates (flapping blades, free body).
   template <class Config>
@@ -78,6 +99,9 @@ class RotorBlock : public Block {
     const std::string& n = name();
     if (c.speed.mode == SpeedMode::kConstant)
       p_omega_ = DeclareParam({n + ".omega", "rad/s", c.speed.omega, "constant rotor speed"});
+    if (c.speed.mode == SpeedMode::kControl)
+      p_speed_tau_ = DeclareParam({n + ".speed_time_constant", "s", c.speed.time_constant,
+                                   "time constant of the speed loop (speed mode control)"});
     const std::string* eff[3] = {&c.theta0_effector, &c.theta1c_effector, &c.theta1s_effector};
     const double val[3] = {c.theta0, c.theta1c, c.theta1s};
     const char* pname[3] = {"theta0", "theta1c", "theta1s"};
@@ -119,14 +143,31 @@ class RotorBlock : public Block {
     DeclareOutput({n + ".lambda_i", "-", "induced inflow ratio"});
   }
 
-  /// Rotor speed from its source (SPEC §3), refusing speeds below the minimum.
+  /// Rotor speed from its source (SPEC §3), refusing speeds below the minimum:
+  /// the parameter (constant), the speed-loop state (control) or the
+  /// propulsion state (state).
   template <typename T>
   T Speed(const LocalView<T>& in) const {
-    using std::sqrt;
     T omega;
     if (speed_.mode == SpeedMode::kConstant) {
       omega = in.p(p_omega_);
-    } else if (speed_.squared) {
+    } else if (speed_.mode == SpeedMode::kControl) {
+      omega = in.x(speed_state_);
+    } else {
+      omega = in.ref(ref_omega_);
+    }
+    if (!(ValueOf(omega) >= omega_min_))
+      throw ModelError(name() + ": rotor speed " + std::to_string(ValueOf(omega)) +
+                       " rad/s is below the minimum " + std::to_string(omega_min_) + " rad/s");
+    return omega;
+  }
+
+  /// Speed mode `control`: the commanded speed Ω_c from the effector (Ω or Ω²).
+  template <typename T>
+  T CommandedSpeed(const LocalView<T>& in) const {
+    using std::sqrt;
+    T omega;
+    if (speed_.squared) {
       const T& om2 = in.ref(ref_omega_);
       if (!(ValueOf(om2) >= omega_min_ * omega_min_))
         throw ModelError(name() + ": commanded Omega^2 = " + std::to_string(ValueOf(om2)) +
@@ -137,9 +178,17 @@ class RotorBlock : public Block {
       omega = in.ref(ref_omega_);
     }
     if (!(ValueOf(omega) >= omega_min_))
-      throw ModelError(name() + ": rotor speed " + std::to_string(ValueOf(omega)) +
+      throw ModelError(name() + ": commanded rotor speed " + std::to_string(ValueOf(omega)) +
                        " rad/s is below the minimum " + std::to_string(omega_min_) + " rad/s");
     return omega;
+  }
+
+  /// The speed-loop row τ_Ω Ω̇ + Ω − Ω_c = 0 into r[speed state] (control only).
+  template <typename T>
+  void SpeedLoopRow(const LocalView<T>& in, T* r) const {
+    if (speed_state_ < 0) return;
+    r[speed_state_] =
+        in.p(p_speed_tau_) * in.xdot(speed_state_) + in.x(speed_state_) - CommandedSpeed(in);
   }
 
   /// Speed, pitch, density and the hub's motion relative to the air (wind
@@ -148,7 +197,9 @@ class RotorBlock : public Block {
   Motion<T> HubMotion(const EvalContext& ctx, const LocalView<T>& in) const {
     Motion<T> m;
     m.omega = Speed(in);
-    m.omega_dot = ref_omega_dot_ >= 0 ? in.ref(ref_omega_dot_) : T(0);
+    m.omega_dot = speed_state_ >= 0    ? in.xdot(speed_state_)
+                  : ref_omega_dot_ >= 0 ? in.ref(ref_omega_dot_)
+                                        : T(0);
     for (int k = 0; k < 3; ++k)
       m.theta[k] = p_theta_[k] >= 0 ? in.p(p_theta_[k]) : in.ref(ref_theta_[k]);
     const int b = ref_body_;
@@ -200,6 +251,7 @@ class RotorBlock : public Block {
   int ref_body_ = -1, ref_body_dot_ = -1, ref_omega_ = -1, ref_omega_dot_ = -1;
   int ref_theta_[3] = {-1, -1, -1};
   int ref_drive_inertia_ = -1, ref_partner_ = -1;
+  int speed_state_ = -1, p_speed_tau_ = -1;  // speed mode control
   double delta_ = 0.0;
 
  private:

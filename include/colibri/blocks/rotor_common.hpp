@@ -31,11 +31,17 @@
 /// i.e. a `ccw` rotor yaws a level airframe nose-right (+N in FRD).
 ///
 /// **Angular momentum.** The rotor block owns h = I_r Ω ẑ_H of its spinning
-/// parts (rotor and geared drive); the airframe feels −ω × h and the drive
-/// reaction. In speed mode `control` Ω is algebraic in the pilot inputs and has
-/// no derivative: the I_r Ω̇ term is then neglected (a step in commanded speed
-/// would make it impulsive); in mode `state` Ω̇ is the propulsion state's
-/// derivative and the term is kept.
+/// parts (rotor and drive); the airframe feels −ω × h and the drive reaction
+/// −I_r Ω̇ ẑ_H, so that airframe plus rotors conserve angular momentum in every
+/// speed mode. That needs Ω̇: in mode `state` it is the propulsion state's
+/// derivative; in mode `control` the commanded speed Ω_c (the mixer's effector)
+/// is reached through a first-order speed loop — what an ESC's governor does —
+///     τ_Ω Ω̇ + Ω − Ω_c = 0,
+/// with the rotor's own differential state `<rotor>.speed` = Ω and the tunable
+/// parameter `<rotor>.speed_time_constant` τ_Ω (default 0.02 s, see
+/// SpeedSource::time_constant). A step in Ω_c then exchanges exactly I_r ΔΩ
+/// with the airframe over a few τ_Ω instead of losing it; a trim (Ω̇ = 0) gives
+/// Ω = Ω_c as before. Mode `constant` has Ω̇ = 0 by definition.
 
 #include <string>
 
@@ -49,7 +55,7 @@ enum class RotationSense { kCcw, kCw };
 /// How a rotor's speed is set (SPEC §3).
 enum class SpeedMode {
   kConstant,  ///< a parameter `<rotor>.omega` (tunable, may differ per rotor)
-  kControl,   ///< algebraic in the pilot inputs: an effector state of the mixer
+  kControl,   ///< commanded by an effector of the mixer, reached through a speed loop
   kState,     ///< a differential state of a propulsion block
 };
 
@@ -58,13 +64,18 @@ struct SpeedSource {
   double omega = 0.0;        ///< rad/s: value (constant) or nominal value (others)
   std::string signal;        ///< control: effector name; state: propulsion state name
   bool squared = false;      ///< control: the effector is Ω² (rad²/s²)
+  /// control: time constant τ_Ω [s] of the speed loop τ_Ω Ω̇ + Ω − Ω_c = 0.
+  /// The default, 0.02 s, is of the order of a small multirotor's ESC and motor
+  /// (the RotorS/PX4 simulation models use 0.0125 s spin-up and 0.025 s
+  /// spin-down); large rotors are slower: give the measured value.
+  double time_constant = 0.02;
 
   static SpeedSource Constant(double omega) { return {SpeedMode::kConstant, omega, "", false}; }
   static SpeedSource Control(std::string effector, double nominal, bool squared = false) {
-    return {SpeedMode::kControl, nominal, std::move(effector), squared};
+    return {SpeedMode::kControl, nominal, std::move(effector), squared, 0.02};
   }
   static SpeedSource State(std::string state, double nominal) {
-    return {SpeedMode::kState, nominal, std::move(state), false};
+    return {SpeedMode::kState, nominal, std::move(state), false, 0.02};
   }
 };
 

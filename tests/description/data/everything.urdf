@@ -80,6 +80,7 @@
     <colibri:param name="theta0" value="0.15" unit="rad"/>
     <colibri:speed mode="control" effector="tail.w2" squared="true">
       <colibri:param name="omega" value="2000" unit="rpm"/>
+      <colibri:param name="time_constant" value="35" unit="ms"/>
     </colibri:speed>
   </colibri:rotor>
 
