@@ -458,6 +458,9 @@ TEST(BladeElementRotor, AgreesWithDiskRotorInForwardFlightOverARevolution) {
   bc.flap = FlapModel::kRigid;
   bc.theta1s = -0.05;
   bc.theta1c = 0.02;
+  // Root cutout 0.2 ≥ μ: no station in reverse flow, where the loads have a
+  // kink in ψ and are no longer trigonometric polynomials.
+  bc.root_cutout = 0.2;
   const BladeElementRotor be(bc);
   const DiskRotor disk(MatchingDisk(bc));
   BlockHarness hd(disk, Air());

@@ -327,24 +327,29 @@ TEST(DiskRotorHover, FullAngleCorrectionIsSecondOrderInAngles) {
 }
 
 // ---------------------------------------------------------------------------
-// 2. Forward flight closed forms (small angle, rigid, uniform inflow, x0 = 0).
+// 2. Forward flight closed forms (small angle, rigid, uniform inflow, root
+// cutout x0 = 0.3 ≥ μ: no blade station in the reverse-flow circle
+// r < −μ sin ψ, where the classical u_T² forms below do not hold — that case is
+// reverse_flow_test.cpp's). R_n = (1 − x0ⁿ)/n below; x0 = 0 gives R_n = 1/n.
 //
 // Level rotor, ccw: G = diag(−1, 1, −1), so body u = V gives v_H = (−V, 0, 0)
 // and u_T = r + μ sin ψ (advancing side ψ = 90° is +y_H = +y_B, the right side);
 // u_P = λ with λ = λ_c + λ_i, λ_c = −w/(ΩR). Azimuthal means used:
 //   ⟨u_T⟩ = r, ⟨u_T²⟩ = r² + μ²/2, ⟨u_T sinψ⟩ = μ/2, ⟨u_T² sinψ⟩ = rμ.
-// Thrust (β = 0, n̂ = ẑ_H):
+// Thrust (β = 0, n̂ = ẑ_H), integrals over [x0, 1]:
 //   C_T/σ = (a/2)∫θ0(r² + μ²/2) + θtw r(r² + μ²/2) − λr dr
-//   ⇒ C_T/(σa) = θ0/6 (1 + 3μ²/2) + θtw/8 (1 + μ²) − λ/4.
+//   ⇒ C_T/(σa) = ½[θ0 (R_3 + μ² R_1/2) + θtw (R_4 + μ² R_2/2) − λ R_2]
+//     (x0 = 0: θ0/6 (1 + 3μ²/2) + θtw/8 (1 + μ²) − λ/4).
 // Torque Q = Nb⟨∫ r R dF_t R dr⟩ (the moment of −dF_t t̂ about ẑ_H is −r R dF_t):
 //   C_Q/σ = ½∫ r[aλ⟨θu_T⟩ − aλ² + d0⟨u_T²⟩] dr, ⟨θu_T⟩ = θ0 r + θtw r²
-//   ⇒ C_Q/σ = (a/2)[λ(θ0/3 + θtw/4) − λ²/2] + d0/8 (1 + μ²).
+//   ⇒ C_Q/σ = (a/2)[λ(θ0 R_3 + θtw R_4) − λ² R_2] + (d0/2)(R_4 + μ² R_2/2)
+//     (x0 = 0: (a/2)[λ(θ0/3 + θtw/4) − λ²/2] + d0/8 (1 + μ²)).
 // H-force along +x_H (−dF_t t̂ has x-component +dF_t sin ψ):
 //   C_H/σ = ½∫ aλ⟨θu_T sinψ⟩ + d0⟨u_T² sinψ⟩ dr = ½∫ aλμθ/2 + d0 rμ dr
-//   ⇒ C_H/σ = (a/4)λμ(θ0 + θtw/2) + d0 μ/4.
+//   ⇒ C_H/σ = (a/4)λμ(θ0 R_1 + θtw R_2) + (d0 μ/2) R_2   (x0 = 0: (a/4)λμ(θ0 + θtw/2) + d0 μ/4).
 // Rolling moment about x_H (ρ × dF_n ẑ_H has x-component r R dF_n sin ψ):
 //   C_Mx/σ = (a/2)∫ r[⟨θu_T² sinψ⟩ − λ⟨u_T sinψ⟩] dr = (a/2)∫ θ r²μ − λrμ/2 dr
-//   ⇒ C_Mx/(σa) = ½[μ(θ0/3 + θtw/4) − λμ/4]   (> 0: the advancing side rises).
+//   ⇒ C_Mx/(σa) = ½[μ(θ0 R_3 + θtw R_4) − λμ R_2/2]   (> 0: the advancing side rises).
 // Side force and pitching moment vanish (their integrands are odd in cos ψ).
 // Body axes: F_B = G F_H, M_B = G M_H (det G = 1): Fx = −H, Fy = 0, Fz = −T,
 // Mx = −M_x,H (rolls left), My = 0, Mz = +Q (drive reaction, nose right).
@@ -354,11 +359,14 @@ TEST(DiskRotorForwardFlight, SmallAngleLoadsMatchClosedForms) {
   for (double mu : {0.1, 0.3}) {
     for (double w : {0.0, -3.0}) {  // level, and a 3 m/s climb (λ_c > 0)
       SCOPED_TRACE("mu " + std::to_string(mu) + " w " + std::to_string(w));
-      const DiskRotorConfig cfg = HelicopterRotor();
+      DiskRotorConfig cfg = HelicopterRotor();
+      cfg.root_cutout = 0.3;  // ≥ μ: no reverse flow on the blade (see above)
       const DiskRotor rotor(cfg);
       BlockHarness h(rotor);
       h.environment().fixed_density = kRho;
       const double tip = cfg.speed.omega * cfg.radius;
+      const double x0 = cfg.root_cutout;
+      auto rn = [x0](int n) { return (1 - std::pow(x0, n)) / n; };  // R_n
       Flight f;
       f.u = mu * tip;
       f.w = w;
@@ -368,10 +376,13 @@ TEST(DiskRotorForwardFlight, SmallAngleLoadsMatchClosedForms) {
       const double fref = AreaRef(cfg, kRho), mref = fref * cfg.radius;
       const double s = rotor.solidity(), a = cfg.lift_slope, d0 = cfg.drag0;
       const double t0 = cfg.theta0, tw = cfg.twist;
-      const double ct_cf = s * a * (t0 / 6 * (1 + 1.5 * mu * mu) + tw / 8 * (1 + mu * mu) - lam / 4);
-      const double cq_cf = s * (a / 2 * (lam * (t0 / 3 + tw / 4) - lam * lam / 2) + d0 / 8 * (1 + mu * mu));
-      const double ch_cf = s * (a / 4 * lam * mu * (t0 + tw / 2) + d0 * mu / 4);
-      const double cmx_cf = s * a * 0.5 * (mu * (t0 / 3 + tw / 4) - lam * mu / 4);
+      const double mu2 = mu * mu;
+      const double ct_cf =
+          s * a / 2 * (t0 * (rn(3) + mu2 * rn(1) / 2) + tw * (rn(4) + mu2 * rn(2) / 2) - lam * rn(2));
+      const double cq_cf = s * (a / 2 * (lam * (t0 * rn(3) + tw * rn(4)) - lam * lam * rn(2)) +
+                                d0 / 2 * (rn(4) + mu2 * rn(2) / 2));
+      const double ch_cf = s * (a / 4 * lam * mu * (t0 * rn(1) + tw * rn(2)) + d0 * mu / 2 * rn(2));
+      const double cmx_cf = s * a * 0.5 * (mu * (t0 * rn(3) + tw * rn(4)) - lam * mu * rn(2) / 2);
       const double thrust = h.State("rotor.thrust");
       // Glauert momentum, C_T = 2λ_i√(μ² + λ²) with λ = λ_c + λ_i: the model's
       // row carries +1e-12 under the root, shifting the product by
@@ -438,6 +449,46 @@ Flapping FlappingTheory(double gamma, double mu, double lam, double t0, double t
   return f;
 }
 
+// The same linearised harmonic balance with a root cutout x0 (the moment
+// integral over [x0, 1]), solved numerically: F(ψ) is affine in (β0, β1c, β1s),
+// so the three balance equations ⟨F⟩ = β0, ⟨F cos ψ⟩ = ⟨F sin ψ⟩ = 0 are
+// assembled from F at β = 0 and at the three unit vectors and solved. The
+// integrands are polynomials of degree ≤ 4 in r (3-point Gauss on [x0, 1],
+// exact to degree 5) and trigonometric polynomials of degree ≤ 4 in ψ (16
+// uniform azimuths, exact below degree 16): exact up to rounding. With x0 = 0
+// it reproduces FlappingTheory (checked in the test below).
+Flapping FlappingTheoryWithCutout(double gamma, double mu, double lam, double t0, double tw,
+                                  double t1c, double t1s, double x0) {
+  const double gx[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, gw[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
+  const int npsi = 16;
+  // Harmonics ⟨F⟩, ⟨F cos⟩, ⟨F sin⟩ at flapping b.
+  auto harmonics = [&](const Eigen::Vector3d& b) {
+    Eigen::Vector3d h = Eigen::Vector3d::Zero();
+    for (int k = 0; k < npsi; ++k) {
+      const double psi = 2 * M_PI * k / npsi, c = std::cos(psi), sn = std::sin(psi);
+      const double beta = b[0] + b[1] * c + b[2] * sn, dbeta = -b[1] * sn + b[2] * c;
+      double f = 0;
+      for (int j = 0; j < 3; ++j) {
+        const double r = x0 + (1 - x0) * (gx[j] + 1) / 2, w = gw[j] * (1 - x0) / 2;
+        const double ut = r + mu * sn, up = lam + r * dbeta + mu * beta * c;
+        const double th = t0 + tw * r + t1c * c + t1s * sn;
+        f += w * gamma / 2 * r * (th * ut * ut - up * ut);
+      }
+      h += Eigen::Vector3d(f, f * c, f * sn) / npsi;
+    }
+    return h;
+  };
+  // Residual e(b) = harmonics(b) − (β0, 0, 0), affine: e(b) = e0 + J b.
+  const Eigen::Vector3d e0 = harmonics(Eigen::Vector3d::Zero());
+  Eigen::Matrix3d j;
+  for (int i = 0; i < 3; ++i) {
+    j.col(i) = harmonics(Eigen::Vector3d::Unit(i)) - e0;
+    if (i == 0) j(0, 0) -= 1.0;
+  }
+  const Eigen::Vector3d b = j.partialPivLu().solve(-e0);
+  return {b[0], b[1], b[2]};
+}
+
 constexpr double kLock = 8.0;
 
 DiskRotorConfig HingedRotor(double pitch_scale) {
@@ -456,6 +507,9 @@ DiskRotorConfig HingedRotor(double pitch_scale) {
 // returns max |β| through the pointer.
 double FlappingMismatch(double pitch_scale, double t1c, double t1s, double* beta_max) {
   DiskRotorConfig cfg = HingedRotor(pitch_scale);
+  // Root cutout 0.25 ≥ μ = 0.2: no station in the reverse-flow circle, where
+  // the linearised u_T² theory does not hold (reverse_flow_test.cpp).
+  cfg.root_cutout = 0.25;
   cfg.theta1c = t1c * pitch_scale;
   cfg.theta1s = t1s * pitch_scale;
   const DiskRotor rotor(cfg);
@@ -467,13 +521,25 @@ double FlappingMismatch(double pitch_scale, double t1c, double t1s, double* beta
   SetFlight(h, f);
   SolveRotor(h, rotor);
   const double lam = h.State("rotor.lambda_i");  // level: λ = λ_i
-  const Flapping th =
-      FlappingTheory(kLock, mu, lam, cfg.theta0, cfg.twist, cfg.theta1c, cfg.theta1s);
+  const Flapping th = FlappingTheoryWithCutout(kLock, mu, lam, cfg.theta0, cfg.twist, cfg.theta1c,
+                                               cfg.theta1s, cfg.root_cutout);
   const double m0 = h.State("rotor.beta0"), mc = h.State("rotor.beta1c"),
                ms = h.State("rotor.beta1s");
   const double bmax = std::max({std::abs(th.b0), std::abs(th.b1c), std::abs(th.b1s)});
   *beta_max = bmax;
   return std::max({std::abs(m0 - th.b0), std::abs(mc - th.b1c), std::abs(ms - th.b1s)}) / bmax;
+}
+
+TEST(DiskRotorFlapping, HarmonicBalanceWithoutCutoutIsTheClosedForm) {
+  // The numerical balance at x0 = 0 against the closed forms above: both are
+  // exact solutions of the same linear equations, so they agree to rounding
+  // (a 3×3 solve of O(1) entries: 1e-13 of max |β|).
+  const Flapping cf = FlappingTheory(kLock, 0.2, 0.05, 0.075, -0.05, 0.01, -0.02);
+  const Flapping nb = FlappingTheoryWithCutout(kLock, 0.2, 0.05, 0.075, -0.05, 0.01, -0.02, 0.0);
+  const double bmax = std::max({std::abs(cf.b0), std::abs(cf.b1c), std::abs(cf.b1s)});
+  EXPECT_NEAR(nb.b0, cf.b0, 1e-13 * bmax);
+  EXPECT_NEAR(nb.b1c, cf.b1c, 1e-13 * bmax);
+  EXPECT_NEAR(nb.b1s, cf.b1s, 1e-13 * bmax);
 }
 
 TEST(DiskRotorFlapping, QuasiSteadyFlappingMatchesHarmonicBalance) {

@@ -429,9 +429,10 @@ TEST(RotorConventions, CyclicPitchMirrorRule) {
 // advances on the left and rolls right (Mx > 0, the mirror image). The
 // H-force C_H/σ = (a/4)λμ(θ0 + θtw/2) + d0μ/4 > 0 acts along +x_H = −x_B,
 // opposing the motion, for both senses. Q_A > 0 for both. For the small-angle
-// model without root cutout these closed forms are exact (see
-// disk_rotor_test.cpp), which is checked here through the stand, for both
-// senses; the full-angle model is checked for the signs.
+// model these closed forms (integrated over [x0, 1], x0 ≥ μ so that no station
+// is in reverse flow) are exact (see disk_rotor_test.cpp §2), which is checked
+// here through the stand, for both senses; the full-angle model is checked for
+// the signs.
 // ---------------------------------------------------------------------------
 
 TEST(RotorConventions, EdgewiseFlowRollsTowardRetreatingSideAndDragsBack) {
@@ -443,7 +444,9 @@ TEST(RotorConventions, EdgewiseFlowRollsTowardRetreatingSideAndDragsBack) {
       DiskRotorConfig cfg = Propeller(sense);
       cfg.small_angle = small;
       if (small) {
-        cfg.root_cutout = 0.0;
+        // Root cutout 0.25 ≥ μ: no station in the reverse-flow circle, where
+        // the classical forms below do not hold (reverse_flow_test.cpp).
+        cfg.root_cutout = 0.25;
         cfg.drag2 = 0.0;
       }
       const double tip = cfg.speed.omega * cfg.radius;
@@ -459,8 +462,12 @@ TEST(RotorConventions, EdgewiseFlowRollsTowardRetreatingSideAndDragsBack) {
         const double sigma = DiskRotor(cfg).solidity(), a = cfg.lift_slope;
         const double fref = kRho * M_PI * cfg.radius * cfg.radius * tip * tip;
         const double lam = l.lambda_i;  // level edgewise flow: λ = λ_i
-        const double cmx = sigma * a * 0.5 * (mu * (cfg.theta0 / 3 + cfg.twist / 4) - lam * mu / 4);
-        const double ch = sigma * (a / 4 * lam * mu * (cfg.theta0 + cfg.twist / 2) + cfg.drag0 * mu / 4);
+        // Integrals over [x0, 1]: R_n = (1 − x0ⁿ)/n (disk_rotor_test.cpp §2).
+        auto rn = [&](int n) { return (1 - std::pow(cfg.root_cutout, n)) / n; };
+        const double cmx =
+            sigma * a * 0.5 * (mu * (cfg.theta0 * rn(3) + cfg.twist * rn(4)) - lam * mu * rn(2) / 2);
+        const double ch = sigma * (a / 4 * lam * mu * (cfg.theta0 * rn(1) + cfg.twist * rn(2)) +
+                                   cfg.drag0 * mu / 2 * rn(2));
         // Exact closed forms; trim accuracy ≈ 1e-11 F_ref: 1e-8 relative.
         EXPECT_NEAR(l.moment.x(), roll_sign * cmx * fref * cfg.radius, 1e-8 * cmx * fref * cfg.radius);
         EXPECT_NEAR(l.force.x(), -ch * fref, 1e-8 * ch * fref);
