@@ -28,11 +28,19 @@
 /// **Section loads** per unit span: L = ½ρU²c c_l F, D = ½ρU²c c_d,
 /// dF_n = (L U_T − D U_P)/U, dF_t = (L U_P + D U_T)/U, df = dF_n n̂ − dF_t t̂
 /// (Johnson, *Helicopter Theory*, 1980, §5.1). Airfoil `kLinear`:
-/// c_l = a α, c_d = δ0 + δ1 α + δ2 α² (attached flow only); `small_angle`
-/// then uses the classical forms dF_n = ½ρca(θU_T² − U_P U_T) F,
-/// dF_t = ½ρca(θU_P U_T − U_P²) F + ½ρcδ0 U_T², term by term those of
-/// DiskRotor. Airfoil `kTable`: c_l(α), c_d(α) from an `AirfoilTable`
-/// (C¹ in α, linear in thickness along the span). Tip loss: `kPrandtl`
+/// c_l = a s(α), c_d = δ0 + δ1 s(α) + δ2 q(α), where s = α, q = α² for
+/// |α| ≤ 45° (attached flow, the classical linear airfoil) and in general α is
+/// first reduced modulo π to the angle from whichever edge leads, with C¹ arcs
+/// taking s to 0 and q to π²/8 at 90° (aero/section.hpp `LinearAirfoilAngles`):
+/// bounded (|c_l| ≤ 0.855 a) and continuous in reverse flow, where
+/// atan2(U_P, U_T) wraps by 2π as U_P changes sign at U_T < 0. Not a stall
+/// model. `small_angle` then uses the linear forms, valid for either sign of
+/// U_T (reverse flow; aero/section.hpp), dF_n = ½ρca(θU_T|U_T| − U_P|U_T|) F,
+/// dF_t = ½ρca(θU_P|U_T| − U_P² sgn U_T) F + ½ρcδ0 U_T|U_T|, with |·| and sgn
+/// smoothed (C¹) within |U_T| < 10⁻³ Ω_nom R; term by term those of DiskRotor,
+/// and the classical forms where U_T > 0. Airfoil `kTable`: c_l(α), c_d(α)
+/// from an `AirfoilTable` (C¹ in α and periodic over ±180°, so continuous in
+/// reverse flow too; linear in thickness along the span). Tip loss: `kPrandtl`
 /// F = (2/π) acos(exp(−Nb(1−r)/(2 r φ̃))), φ̃ = √(φ² + 10⁻⁸) (finite and smooth
 /// at φ → 0, where F → 1) (Leishman, *Principles of Helicopter Aerodynamics*,
 /// 2nd ed., eq. 3.123); `kFactor` no lift outboard of B·R (Gauss stations on
@@ -173,7 +181,7 @@ struct BladeElementRotorConfig {
 
   AirfoilModel airfoil = AirfoilModel::kLinear;
   double lift_slope = 5.73;                       ///< 1/rad (linear)
-  double drag0 = 0.01, drag1 = 0.0, drag2 = 0.0;  ///< c_d = δ0 + δ1 α + δ2 α² (linear)
+  double drag0 = 0.01, drag1 = 0.0, drag2 = 0.0;  ///< c_d = δ0 + δ1 α + δ2 α² (linear, |α| ≤ 45°)
   bool small_angle = false;                       ///< classical forms (linear only)
   std::shared_ptr<const AirfoilTable> table;      ///< airfoil kTable
 

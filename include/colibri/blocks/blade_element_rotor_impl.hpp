@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "colibri/aero/section.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/core/rotation.hpp"
 
@@ -88,18 +89,28 @@ BladeElementRotor::Loads<T> BladeElementRotor::CalcLoads(const EvalContext& ctx,
       T fn, ft;
       const double q_c = 0.5 * st.chord;  // ½ c (ρ below)
       if (c.airfoil == AirfoilModel::kLinear && c.small_angle) {
-        fn = rho * q_c * c.lift_slope * (theta * ut * ut - up * ut) * f_tip;
-        ft = rho * q_c * c.lift_slope * (theta * up * ut - up * up) * f_tip +
-             rho * q_c * c.drag0 * ut * ut;
+        // Valid for either sign of U_T (reverse flow), C¹ (aero/section.hpp).
+        const double eps = section::kReverseFlowBand * c.speed.omega * radius;
+        const T ut_abs = section::SmoothAbs(ut, eps);
+        const T ut_sgn = section::SmoothSign(ut, eps);
+        fn = rho * q_c * c.lift_slope * (theta * ut * ut_abs - up * ut_abs) * f_tip;
+        ft = rho * q_c * c.lift_slope * (theta * up * ut_abs - up * up * ut_sgn) * f_tip +
+             rho * q_c * c.drag0 * ut * ut_abs;
       } else {
         const T u2 = ut * ut + up * up;
         const T u = sqrt(u2);
         const T alpha = theta - atan2(up, ut);
         T cl, cd;
         if (c.airfoil == AirfoilModel::kLinear) {
-          cl = c.lift_slope * alpha;
-          cd = c.drag0 + c.drag1 * alpha + c.drag2 * alpha * alpha;
+          // α reduced to the attached-flow angle from the leading edge,
+          // π-periodic and C¹ (aero/section.hpp): = α for |α| ≤ 45°.
+          T s_a, q_a;
+          section::LinearAirfoilAngles(alpha, &s_a, &q_a);
+          cl = c.lift_slope * s_a;
+          cd = c.drag0 + c.drag1 * s_a + c.drag2 * q_a;
         } else {
+          // The table spans ±180° and is periodic (airfoil.hpp): continuous
+          // where atan2 wraps at U_T < 0.
           c.table->Eval(st.polar, st.blend, alpha, &cl, &cd);
         }
         const T lift = rho * q_c * u2 * cl * f_tip;

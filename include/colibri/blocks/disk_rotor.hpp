@@ -13,10 +13,15 @@
 /// with e the flapped span direction, t̂ the direction of rotation and n̂ the
 /// blade normal. Section loads per unit span L = ½ρU²c c_l, D = ½ρU²c c_d with
 /// c_l = (a/2) sin 2α (= a α for small α, bounded and π-periodic like a flat
-/// plate in reverse flow) and c_d = d₀ + d₂ sin²α. The option `small_angle`
-/// uses the classical forms instead — dF_n = ½ρca(θU_T² − U_P U_T),
-/// dF_t = ½ρca(θU_P U_T − U_P²) + ½ρc d₀ U_T² — which reproduce the textbook
-/// closed forms (Johnson, *Helicopter Theory*, ch. 5) term by term.
+/// plate in reverse flow, so continuous where atan2 wraps at U_T < 0) and
+/// c_d = d₀ + d₂ sin²α. The option `small_angle` uses the linear forms
+/// instead, valid for either sign of U_T (Johnson, *Helicopter Theory*, ch. 5,
+/// reverse-flow region; aero/section.hpp):
+///     dF_n = ½ρca(θU_T|U_T| − U_P|U_T|),
+///     dF_t = ½ρca(θU_P|U_T| − U_P² sgn U_T) + ½ρc d₀ U_T|U_T|,
+/// with |·| and sgn smoothed (C¹) within |U_T| < 10⁻³ Ω_nom R. Where U_T > 0
+/// on the whole blade (root cutout ≥ μ) they are the classical forms and
+/// reproduce the textbook closed forms term by term.
 /// Hub loads are Nb times the azimuthal mean of the blade loads.
 ///
 /// **Inflow** (`inflow.model`, equations in inflow.hpp). `kUniform` (default):

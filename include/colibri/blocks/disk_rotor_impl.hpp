@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "colibri/aero/section.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/core/rotation.hpp"
 
@@ -74,10 +75,15 @@ DiskRotor::Loads<T> DiskRotor::CalcLoads(const EvalContext& ctx, const LocalView
       const T theta = theta_cyc + c.twist * r;
       T fn, ft;
       if (c.small_angle) {
-        fn = 0.5 * rho * c.chord * c.lift_slope * (theta * ut * ut - up * ut);
-        ft = 0.5 * rho * c.chord * c.lift_slope * (theta * up * ut - up * up) +
-             0.5 * rho * c.chord * c.drag0 * ut * ut;
+        // Valid for either sign of U_T (reverse flow), C¹ (aero/section.hpp).
+        const double eps = section::kReverseFlowBand * c.speed.omega * radius;
+        const T ut_abs = section::SmoothAbs(ut, eps);
+        const T ut_sgn = section::SmoothSign(ut, eps);
+        fn = 0.5 * rho * c.chord * c.lift_slope * (theta * ut * ut_abs - up * ut_abs);
+        ft = 0.5 * rho * c.chord * c.lift_slope * (theta * up * ut_abs - up * up * ut_sgn) +
+             0.5 * rho * c.chord * c.drag0 * ut * ut_abs;
       } else {
+        // c_l, c_d are π-periodic in α: continuous where atan2 wraps at U_T < 0.
         const T u2 = ut * ut + up * up;
         const T u = sqrt(u2);
         const T alpha = theta - atan2(up, ut);
