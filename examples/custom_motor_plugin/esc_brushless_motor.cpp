@@ -18,7 +18,8 @@
 //
 // and produces the torque K_e i. Newton's second law about the shaft, with the
 // rotor's inertia I_r, the motor's own rotating inertia J (direct drive: it
-// spins at Ω, so it is referred to the shaft as it is) and the torque the rotor
+// spins at Ω in the rotor's sense, so both its reflected inertia and its
+// angular momentum per unit speed are J, DriveInertia::Direct) and the torque the rotor
 // requires Q_A (≥ 0 when the rotor absorbs power):
 //
 //     (I_r + J) Ω̇ = K_e (v − K_e Ω) / R_m − Q_A                         (2)
@@ -52,7 +53,8 @@ class EscBrushlessMotor final : public colibri::PropulsionModel {
   }
 
   explicit EscBrushlessMotor(const colibri::PropulsionConfig& c)
-      : PropulsionModel(c, "esc_brushless_motor", Parameters(), c.Get("J", 0.0)),
+      : PropulsionModel(c, "esc_brushless_motor", Parameters(),
+                        colibri::DriveInertia::Direct(c.Get("J", 0.0))),
         ke_(Param("Ke")), rm_(Param("Rm")), tau_(Param("tau")), ke_slot_(ParamSlot("Ke")),
         rm_slot_(ParamSlot("Rm")), tau_slot_(ParamSlot("tau")) {
     if (!(ke_ > 0.0)) Fail("Ke must be > 0 V*s/rad");

@@ -3,7 +3,8 @@
 //     L di/dt = V_a − R_a i − K_e r Ω
 //     (I_r + J r²) Ω̇ = K_e r i − B r² Ω − Q_A
 //
-// (symbols as in the Malpica motor; L the armature inductance [H]). With L → 0
+// (symbols as in the Malpica motor, `motor_sense` s too: the rotor's angular
+// momentum is (I_r + s J r) Ω; L the armature inductance [H]). With L → 0
 // it reduces to that model; it exists to show that a propulsion model may own
 // more states than Ω (the interface is general, SPEC §5.6).
 
@@ -23,13 +24,17 @@ class DcMotorInductance final : public colibri::PropulsionModel {
         {"B", Dimension::kViscousFriction, false, 0.0, "viscous friction B (motor side)"},
         {"J", Dimension::kInertia, false, 0.0, "inertia J of the high-speed drive parts"},
         {"gear_ratio", Dimension::kNone, false, 1.0, "gear ratio r = motor speed / rotor speed"},
+        {"motor_sense", Dimension::kNone, false, 1.0,
+         "sense s of the motor's rotation relative to the rotor's: +1 (direct, belt) or -1 "
+         "(one external spur mesh)"},
     };
     return p;
   }
 
   explicit DcMotorInductance(const colibri::PropulsionConfig& c)
       : PropulsionModel(c, "dc_motor_inductance", Parameters(),
-                        c.Get("J", 0.0) * c.Get("gear_ratio", 1.0) * c.Get("gear_ratio", 1.0)),
+                        colibri::DriveInertia::Geared(c.Get("J", 0.0), c.Get("gear_ratio", 1.0),
+                                                      c.Get("motor_sense", 1.0))),
         ke_(Param("Ke")), ra_(Param("Ra")), la_(Param("La")), b_(Param("B")),
         gear_(Param("gear_ratio")), ke_slot_(ParamSlot("Ke")), ra_slot_(ParamSlot("Ra")),
         la_slot_(ParamSlot("La")), b_slot_(ParamSlot("B")), gear_slot_(ParamSlot("gear_ratio")) {
@@ -38,6 +43,7 @@ class DcMotorInductance final : public colibri::PropulsionModel {
     if (!(la_ > 0.0)) Fail("La must be > 0 H (use malpica_dc_motor for L = 0)");
     if (!(b_ >= 0.0) || !(Param("J") >= 0.0)) Fail("B and J must be >= 0");
     if (!(gear_ > 0.0)) Fail("gear_ratio must be > 0");
+    Sense("motor_sense");  // +1 or -1, else an error naming the parameter
     mutable_state(omega_).residual_scale = ke_ * ke_ * gear_ * gear_ / ra_ * config().omega_nominal;
     colibri::StateSpec i;
     i.name = name() + ".current";
@@ -81,6 +87,6 @@ COLIBRI_DEFINE_AUTODIFF_BLOCK(DcMotorInductance)
 
 }  // namespace
 
-COLIBRI_PLUGIN("dc_motor_inductance", "1.0.0",
+COLIBRI_PLUGIN("dc_motor_inductance", "1.1.0",
                COLIBRI_PLUGIN_MODEL(DcMotorInductance, "dc_motor_inductance",
                                     "DC motor with armature inductance (current as a state)"))

@@ -19,6 +19,14 @@
 //
 // Outputs: armature current i = (V_a − K_e r Ω)/R_a [A], electrical power V_a i
 // [W], the voltage [V]. Energy: V_a i = Q_A Ω + i² R_a + B r² Ω² + d/dt(½ (I_r + J r²) Ω²).
+//
+// The motor turns at r Ω in the sense s = `motor_sense` relative to the rotor
+// (+1 direct drive, a belt, a planetary stage with a fixed ring; −1 one external
+// spur mesh). J r² (`<name>.drive_inertia`) is the reflected inertia of the
+// speed equation above; the angular momentum of the motor's rotor along the
+// rotor shaft is J (s r Ω), so the rotor block reads s J r
+// (`<name>.drive_momentum`) for h = (I_r + s J r) Ω, its gyroscopic moment and
+// the drive reaction −(Q_A + (I_r + s J r) Ω̇) (propulsion_model.hpp).
 
 #include <colibri/plugin/register_plugin.hpp>
 
@@ -35,13 +43,17 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
         {"B", Dimension::kViscousFriction, false, 0.0, "viscous friction B (motor side)"},
         {"J", Dimension::kInertia, false, 0.0, "inertia J of the high-speed drive parts"},
         {"gear_ratio", Dimension::kNone, false, 1.0, "gear ratio r = motor speed / rotor speed"},
+        {"motor_sense", Dimension::kNone, false, 1.0,
+         "sense s of the motor's rotation relative to the rotor's: +1 (direct, belt) or -1 "
+         "(one external spur mesh)"},
     };
     return p;
   }
 
   explicit MalpicaDcMotor(const colibri::PropulsionConfig& c)
       : PropulsionModel(c, "malpica_dc_motor", Parameters(),
-                        c.Get("J", 0.0) * c.Get("gear_ratio", 1.0) * c.Get("gear_ratio", 1.0)),
+                        colibri::DriveInertia::Geared(c.Get("J", 0.0), c.Get("gear_ratio", 1.0),
+                                                      c.Get("motor_sense", 1.0))),
         ke_(Param("Ke")), ra_(Param("Ra")), b_(Param("B")), gear_(Param("gear_ratio")),
         ke_slot_(ParamSlot("Ke")), ra_slot_(ParamSlot("Ra")), b_slot_(ParamSlot("B")),
         gear_slot_(ParamSlot("gear_ratio")) {
@@ -50,6 +62,7 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
     if (!(b_ >= 0.0)) Fail("B must be >= 0 N*m*s/rad");
     if (!(Param("J") >= 0.0)) Fail("J must be >= 0 kg*m^2");
     if (!(gear_ > 0.0)) Fail("gear_ratio must be > 0");
+    Sense("motor_sense");  // +1 or -1, else an error naming the parameter
     // Row scale: the electrical torque at the nominal speed.
     mutable_state(omega_).residual_scale = ke_ * ke_ * gear_ * gear_ / ra_ * config().omega_nominal;
     DeclareOutput({name() + ".current", "A", "armature current"});
@@ -91,6 +104,6 @@ COLIBRI_DEFINE_AUTODIFF_BLOCK(MalpicaDcMotor)
 
 }  // namespace
 
-COLIBRI_PLUGIN("malpica_dc_motor", "1.0.0",
+COLIBRI_PLUGIN("malpica_dc_motor", "1.1.0",
                COLIBRI_PLUGIN_MODEL(MalpicaDcMotor, "malpica_dc_motor",
                                     "DC motor of the HeliUM report eq. (1), physical signs"))

@@ -1,6 +1,7 @@
 #include "colibri/propulsion/propulsion_model.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "colibri/core/errors.hpp"
 
@@ -8,7 +9,7 @@ namespace colibri {
 
 PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string model,
                                  const std::vector<PropulsionParamSpec>& specs,
-                                 double drive_inertia)
+                                 DriveInertia drive)
     : Block(config.name), config_(config), model_(std::move(model)), specs_(specs) {
   std::string accepted;
   for (const auto& s : specs_) accepted += (accepted.empty() ? "" : ", ") + std::string(s.name);
@@ -26,8 +27,11 @@ PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string mod
   if (config_.rotor.empty()) Fail("names no rotor to drive");
   if (!(config_.rotor_inertia >= 0.0)) Fail("rotor inertia must be >= 0 kg m^2");
   if (!(config_.omega_nominal > 0.0)) Fail("nominal rotor speed must be > 0 rad/s");
-  if (!(drive_inertia >= 0.0) || !std::isfinite(drive_inertia))
-    Fail("drive inertia must be >= 0 kg m^2");
+  if (!(drive.reflected >= 0.0) || !std::isfinite(drive.reflected))
+    Fail("drive inertia (J r^2) must be >= 0 kg m^2");
+  // |s J r| = sqrt(J · J r²): finite, and zero exactly when J r² is (r > 0).
+  if (!std::isfinite(drive.momentum) || (drive.reflected == 0.0 && drive.momentum != 0.0))
+    Fail("drive angular momentum per unit speed (s J r) must be finite, and 0 when J r^2 is 0");
   input_ = config_.input.empty() ? name() + ".voltage" : config_.input;
   StateSpec s;
   s.name = OmegaName();
@@ -40,15 +44,18 @@ PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string mod
   omega_ = DeclareState(s);
   input_ref_ = DeclareRef(input_);
   torque_ref_ = DeclareRef(config_.rotor + ".torque");
-  drive_inertia_param_ = DeclareParam(
-      {DriveInertiaName(), "kg m^2", drive_inertia, "drive inertia referred to the rotor shaft"});
+  drive_inertia_param_ = DeclareParam({DriveInertiaName(), "kg m^2", drive.reflected,
+                                       "drive inertia referred to the rotor shaft, J r^2"});
+  drive_momentum_param_ =
+      DeclareParam({DriveMomentumName(), "kg m^2", drive.momentum,
+                    "drive angular momentum per unit rotor speed, s J r (read by the rotor)"});
   for (const auto& sp : specs_)
     DeclareParam({name() + "." + sp.name, SiUnit(sp.dimension), Param(sp.name), sp.description});
 }
 
 int PropulsionModel::ParamSlot(const char* n) const {
   for (size_t k = 0; k < specs_.size(); ++k)
-    if (std::string(specs_[k].name) == n) return drive_inertia_param_ + 1 + static_cast<int>(k);
+    if (std::string(specs_[k].name) == n) return drive_momentum_param_ + 1 + static_cast<int>(k);
   Fail(std::string("internal: no parameter spec '") + n + "'");
 }
 
@@ -58,6 +65,19 @@ double PropulsionModel::Param(const char* n) const {
   for (const auto& s : specs_)
     if (std::string(s.name) == n) return s.default_value;
   Fail(std::string("internal: no parameter spec '") + n + "'");
+}
+
+double PropulsionModel::Sense(const char* n) const {
+  const double s = Param(n);
+  if (s != 1.0 && s != -1.0) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "parameter '" << n << "' = " << s
+       << " must be +1 (the motor turns the same way as the rotor: direct drive, a belt, a "
+          "planetary stage) or -1 (the opposite way: one external spur mesh)";
+    Fail(os.str());
+  }
+  return s;
 }
 
 void PropulsionModel::Fail(const std::string& what) const {

@@ -97,21 +97,27 @@ TEST(PluginRegistry, FindsTheShippedPluginsInTheDefaultSearchPath) {
   const PluginModelInfo* ind = FindInfo(models, "dc_motor_inductance");
   ASSERT_NE(malpica, nullptr);
   ASSERT_NE(ind, nullptr);
-  EXPECT_EQ(ParamNames(*malpica), (std::vector<std::string>{"Ke", "Ra", "B", "J", "gear_ratio"}));
-  EXPECT_EQ(ParamNames(*ind),
-            (std::vector<std::string>{"Ke", "Ra", "La", "B", "J", "gear_ratio"}));
+  EXPECT_EQ(ParamNames(*malpica),
+            (std::vector<std::string>{"Ke", "Ra", "B", "J", "gear_ratio", "motor_sense"}));
+  EXPECT_EQ(ParamNames(*ind), (std::vector<std::string>{"Ke", "Ra", "La", "B", "J", "gear_ratio",
+                                                        "motor_sense"}));
   // Required flags and dimensions as the models declare them.
   EXPECT_TRUE(malpica->params[0].required);                       // Ke
   EXPECT_EQ(malpica->params[0].dimension, colibri::Dimension::kBackEmf);
   EXPECT_TRUE(malpica->params[1].required);                       // Ra
   EXPECT_FALSE(malpica->params[4].required);                      // gear_ratio
   EXPECT_DOUBLE_EQ(malpica->params[4].default_value, 1.0);        // r = 1 by default
+  EXPECT_FALSE(malpica->params[5].required);                      // motor_sense
+  EXPECT_EQ(malpica->params[5].dimension, colibri::Dimension::kNone);
+  EXPECT_DOUBLE_EQ(malpica->params[5].default_value, 1.0);        // s = +1: same sense
+  EXPECT_FALSE(ind->params[6].required);                          // motor_sense
+  EXPECT_DOUBLE_EQ(ind->params[6].default_value, 1.0);
   EXPECT_TRUE(ind->params[2].required);                           // La
   EXPECT_EQ(ind->params[2].dimension, colibri::Dimension::kInductance);
   EXPECT_EQ(fs::path(malpica->library).filename(), "libcolibri_malpica_dc_motor.so");
   EXPECT_EQ(fs::path(ind->library).filename(), "libcolibri_dc_motor_inductance.so");
   EXPECT_EQ(malpica->library_name, "malpica_dc_motor");
-  EXPECT_EQ(malpica->version, "1.0.0");
+  EXPECT_EQ(malpica->version, "1.1.0");  // 1.1.0 added motor_sense
   // Find gives the same information.
   EXPECT_EQ(reg.Find("malpica_dc_motor").library, malpica->library);
 }
@@ -166,10 +172,11 @@ TEST(PluginLoader, LibraryWithoutEntrySymbolIsRefused) {
 TEST(PluginLoader, AbiVersionMismatchIsRefused) {
   PluginRegistry reg({});
   const std::string lib = BrokenLib("broken_abi_version");
-  // The library says 99, this host COLIBRI_PLUGIN_ABI_VERSION = 1.
-  static_assert(COLIBRI_PLUGIN_ABI_VERSION == 1, "update the expected message");
+  // The library says 99, this host COLIBRI_PLUGIN_ABI_VERSION = 2 (bumped for
+  // the drive's angular momentum, plugin_abi.hpp).
+  static_assert(COLIBRI_PLUGIN_ABI_VERSION == 2, "update the expected message");
   COLIBRI_EXPECT_THROW_WITH(reg.LoadLibrary(lib), ConfigError, lib.c_str(), "ABI mismatch",
-                            "ABI version (plugin 99, host 1)");
+                            "ABI version (plugin 99, host 2)");
   EXPECT_TRUE(reg.Models().empty());
 }
 
@@ -241,7 +248,7 @@ TEST(PluginRegistry, ScanningRecordsBrokenLibrariesAsProblems) {
     return "";
   };
   EXPECT_NE(problem_of("libcolibri_broken_no_entry.so").find("exports no symbol"), std::string::npos);
-  EXPECT_NE(problem_of("libcolibri_broken_abi_version.so").find("ABI version (plugin 99, host 1)"),
+  EXPECT_NE(problem_of("libcolibri_broken_abi_version.so").find("ABI version (plugin 99, host 2)"),
             std::string::npos);
   EXPECT_NE(problem_of("libcolibri_broken_jet_size.so").find("sizeof(Jet)"), std::string::npos);
   EXPECT_NE(problem_of("libcolibri_garbage.so").find("cannot load"), std::string::npos);

@@ -102,16 +102,51 @@ TEST(MalpicaDcMotor, DeclaresItsStateReferencesAndDriveInertia) {
   BlockHarness h(*m);
   EXPECT_NO_THROW(h.RefIndex("motor1.voltage"));
   EXPECT_NO_THROW(h.RefIndex("rotor1.torque"));
-  // drive_inertia = J r² = 1e-4 · 2² = 4e-4 kg m² (hand); one multiplication of
-  // exact-ish decimals, so rounding only (1e-18 kg m²).
+  // drive_inertia = J r² = 1e-4 · 2² = 4e-4 kg m² (hand): the reflected
+  // inertia of the speed equation; drive_momentum = s J r = 1e-4 · 2 = 2e-4
+  // kg m² (s = +1 by default): the motor's angular momentum per unit rotor
+  // speed, J (s r Ω)/Ω, which the rotor reads for h. One or two
+  // multiplications of decimals, so rounding only (1e-18 kg m²).
   // Then every model parameter as a tunable parameter "motor1.<name>" (SI), so
-  // that a trim may free one: Ke, Ra, B, J, gear_ratio (the plugin's table).
-  ASSERT_EQ(m->num_params(), 6);
+  // that a trim may free one: Ke, Ra, B, J, gear_ratio, motor_sense (the
+  // plugin's table).
+  ASSERT_EQ(m->num_params(), 8);
   EXPECT_EQ(m->params()[0].name, "motor1.drive_inertia");
   EXPECT_NEAR(m->params()[0].value, 4e-4, 1e-18);
-  EXPECT_EQ(m->params()[1].name, "motor1.Ke");
-  EXPECT_EQ(m->params()[5].name, "motor1.gear_ratio");
-  EXPECT_EQ(m->params()[5].value, 2.0);  // the configured gear ratio, exactly
+  EXPECT_EQ(m->params()[1].name, "motor1.drive_momentum");
+  EXPECT_NEAR(m->params()[1].value, 2e-4, 1e-18);
+  EXPECT_EQ(m->params()[2].name, "motor1.Ke");
+  EXPECT_EQ(m->params()[6].name, "motor1.gear_ratio");
+  EXPECT_EQ(m->params()[6].value, 2.0);  // the configured gear ratio, exactly
+  EXPECT_EQ(m->params()[7].name, "motor1.motor_sense");
+  EXPECT_EQ(m->params()[7].value, 1.0);  // the default sense, exactly
+
+  // The opposite sense (one external spur mesh): the momentum changes sign,
+  // s J r = −2e-4 kg m², the reflected inertia does not (J r² = 4e-4), and nor
+  // does the speed row: ∂r/∂Ω̇ = I_r + J r² = 0.0042 kg m² (hand), rounding only.
+  for (const char* model : {"malpica_dc_motor", "dc_motor_inductance"}) {
+    auto p = MalpicaParams();
+    p["motor_sense"] = -1.0;
+    if (std::string(model) == "dc_motor_inductance") p["La"] = 1e-3;
+    const BlockPtr b = Registry().Create(model, MotorConfig(p));
+    BlockHarness hb(*b);
+    EXPECT_NEAR(b->params()[hb.ParamIndex("motor1.drive_inertia")].value, 4e-4, 1e-18) << model;
+    EXPECT_NEAR(b->params()[hb.ParamIndex("motor1.drive_momentum")].value, -2e-4, 1e-18) << model;
+    EXPECT_NEAR(hb.Jacobian()(0, hb.StateIndex("motor1.omega")), kItot, 1e-15) << model;
+  }
+}
+
+TEST(MalpicaDcMotor, SenseOtherThanPlusOrMinusOneNamesModelAndParameter) {
+  // Only the two senses a parallel-shaft drive can have; 0, fractions and
+  // other magnitudes are configuration errors, in both shipped models.
+  for (const char* model : {"malpica_dc_motor", "dc_motor_inductance"})
+    for (double bad : {0.0, 0.5, -2.0}) {
+      auto p = MalpicaParams();
+      p["motor_sense"] = bad;
+      if (std::string(model) == "dc_motor_inductance") p["La"] = 1e-3;
+      COLIBRI_EXPECT_THROW_WITH(Registry().Create(model, MotorConfig(p)), ConfigError, model,
+                                "'motor1'", "parameter 'motor_sense'", "must be +1", "or -1");
+    }
 }
 
 TEST(MalpicaDcMotor, SteadySpeedAndCurrentMatchTheClosedForm) {
@@ -444,11 +479,13 @@ TEST(DcMotorInductance, OwnsTheArmatureCurrentAsASecondState) {
   EXPECT_EQ(m->states()[1].name, "motor1.current");
   EXPECT_EQ(m->states()[1].unit, "A");
   EXPECT_EQ(m->states()[1].kind, colibri::StateKind::kDifferential);
-  // Same drive inertia parameter as malpica: J r² = 4e-4 kg m², then its six
-  // model parameters (Ke, Ra, La, B, J, gear_ratio) as tunable parameters.
-  ASSERT_EQ(m->num_params(), 7);
+  // Same drive parameters as malpica: J r² = 4e-4 kg m² and s J r = 2e-4 kg m²
+  // (hand, rounding only), then its seven model parameters (Ke, Ra, La, B, J,
+  // gear_ratio, motor_sense) as tunable parameters.
+  ASSERT_EQ(m->num_params(), 9);
   EXPECT_NEAR(m->params()[0].value, 4e-4, 1e-18);
-  EXPECT_EQ(m->params()[3].name, "motor1.La");
+  EXPECT_NEAR(m->params()[1].value, 2e-4, 1e-18);
+  EXPECT_EQ(m->params()[4].name, "motor1.La");
 }
 
 TEST(DcMotorInductance, SteadyStateEqualsMalpicas) {

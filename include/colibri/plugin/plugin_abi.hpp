@@ -22,7 +22,9 @@
 #include "colibri/propulsion/propulsion_model.hpp"
 
 /// Bumped whenever the manifest or the types crossing the boundary change.
-#define COLIBRI_PLUGIN_ABI_VERSION 1
+/// 2: PropulsionModel takes a DriveInertia (J r² and s J r) and declares
+///    `<name>.drive_momentum`, which the rotor reads (geared drives).
+#define COLIBRI_PLUGIN_ABI_VERSION 2
 #define COLIBRI_PLUGIN_ENTRY_NAME "colibri_plugin_manifest_v1"
 
 extern "C" {

@@ -7,11 +7,26 @@
 /// Every propulsion model owns `<name>.omega` [rad/s] first (more states may
 /// follow, e.g. an armature current), reads its input signal (by default
 /// `<name>.voltage`: a mixer effector, a pilot input or a parameter) and
-/// `<rotor>.torque` (Q_A ≥ 0, the rotor's algebraic state), and owns the
-/// parameter `<name>.drive_inertia` [kg m²]: the inertia of its own spinning
-/// parts referred to the rotor shaft (J r² for a geared motor). The rotor reads
-/// it, so that the rotor block alone owns the angular momentum of everything
-/// spinning with Ω, (I_r + J r²) Ω, and its drive reaction on the airframe.
+/// `<rotor>.torque` (Q_A ≥ 0, the rotor's algebraic state), and owns two
+/// parameters that describe its own spinning parts (a motor of inertia J
+/// turning at r Ω, r the gear ratio, in the sense s = ±1 relative to the rotor:
+/// +1 direct drive, a belt or a gear train that keeps the sense, −1 a single
+/// external spur mesh):
+///
+///   - `<name>.drive_inertia` [kg m²] = J r², the reflected inertia: the
+///     kinetic energy ½ J (rΩ)² = ½ (J r²) Ω², so the speed equation reads
+///     (I_r + J r²) Ω̇ = r Q_m − Q_A. The model uses it in its own Ω row.
+///   - `<name>.drive_momentum` [kg m²] = s J r, the angular momentum of those
+///     parts per unit rotor speed along the rotor's shaft: J (s r Ω). The rotor
+///     reads it, so that the rotor block alone owns the angular momentum of
+///     everything spinning with Ω, h = (I_r + s J r) Ω, its gyroscopic moment
+///     −ω × h and the drive reaction −(Q_A + (I_r + s J r) Ω̇) on the airframe
+///     (the stator, gear-housing and bearing reactions summed). The motor's
+///     shaft is taken parallel to the rotor's.
+///
+/// The two differ for any geared drive (r ≠ 1 or s = −1): taking J r² for the
+/// angular momentum gets the drive's share of the gyroscopic moment and of the
+/// reaction wrong by the factor s r.
 ///
 /// Every declared model parameter is also a tunable parameter of the block,
 /// `<name>.<parameter>` (SI), so that a trim may solve for one — the report
@@ -41,6 +56,22 @@ struct PropulsionParamSpec {
   const char* description;
 };
 
+/// The drive's own spinning parts as the speed equation and the rotor see them
+/// (see above). Both are configured values: a trim that frees J, r or the
+/// sense does not change them.
+struct DriveInertia {
+  double reflected = 0.0;  ///< J r² [kg m²], in the speed equation
+  double momentum = 0.0;   ///< s J r [kg m²], angular momentum per unit rotor speed
+
+  /// A motor of inertia J [kg m²] geared r : 1 (motor speed / rotor speed),
+  /// turning in the sense s (+1 or −1) relative to the rotor.
+  static DriveInertia Geared(double j, double gear_ratio, double sense) {
+    return {j * gear_ratio * gear_ratio, sense * j * gear_ratio};
+  }
+  /// A motor of inertia J on the rotor's shaft (r = 1, s = +1).
+  static DriveInertia Direct(double j) { return {j, j}; }
+};
+
 /// Everything a propulsion model is built from.
 struct PropulsionConfig {
   std::string name;           ///< block name, e.g. "motor1"
@@ -63,16 +94,18 @@ class PropulsionModel : public Block {
  public:
   /// Validates `config.params` against `specs` (unknown or missing parameters
   /// are errors naming the model, the parameter and the accepted ones) and
-  /// declares Ω, the input and torque references, and `<name>.drive_inertia`.
+  /// declares Ω, the input and torque references, `<name>.drive_inertia`
+  /// (= drive.reflected) and `<name>.drive_momentum` (= drive.momentum).
   /// `model` is the registered model name (also the block's type name).
   PropulsionModel(const PropulsionConfig& config, std::string model,
-                  const std::vector<PropulsionParamSpec>& specs, double drive_inertia);
+                  const std::vector<PropulsionParamSpec>& specs, DriveInertia drive);
   std::string type_name() const override { return model_; }
   const PropulsionConfig& config() const { return config_; }
   /// Name of the speed state, "<name>.omega".
   std::string OmegaName() const { return name() + ".omega"; }
   std::string InputName() const { return input_; }
   std::string DriveInertiaName() const { return name() + ".drive_inertia"; }
+  std::string DriveMomentumName() const { return name() + ".drive_momentum"; }
 
  protected:
   /// SI value of a parameter (its default if optional and absent).
@@ -81,12 +114,17 @@ class PropulsionModel : public Block {
   int ParamSlot(const char* name) const;
   /// Throws ConfigError "<where>: <model> '<name>': <what>".
   [[noreturn]] void Fail(const std::string& what) const;
+  /// The configured value of a sense parameter (e.g. "motor_sense"): +1 or −1
+  /// exactly, anything else a ConfigError naming the model and the parameter.
+  double Sense(const char* param) const;
 
-  /// Local indices: state Ω, references to the input and to Q_A, parameter J r².
+  /// Local indices: state Ω, references to the input and to Q_A, parameters
+  /// J r² (reflected inertia) and s J r (angular momentum per unit Ω).
   int omega_ = 0;
   int input_ref_ = 0;
   int torque_ref_ = 0;
   int drive_inertia_param_ = 0;
+  int drive_momentum_param_ = 0;
 
  private:
   PropulsionConfig config_;

@@ -16,7 +16,7 @@ class ThrowingMotor final : public colibri::PropulsionModel {
     return p;
   }
   explicit ThrowingMotor(const colibri::PropulsionConfig& c)
-      : PropulsionModel(c, "throwing_motor", Parameters(), 0.0) {
+      : PropulsionModel(c, "throwing_motor", Parameters(), colibri::DriveInertia{}) {
     throw std::runtime_error("throwing_motor refuses to be built (deliberately)");
   }
   template <typename T>
