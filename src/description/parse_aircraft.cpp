@@ -579,7 +579,9 @@ RotorDescription ReadRotor(const Context& c, const XMLElement* e,
       Fail(*spc, sp, "a rotor whose speed is a propulsion state takes no effector (the mixer drives the propulsion input)");
     const std::string motor = RequireAttribute(*spc, sp, "propulsion");
     r.speed = SpeedSource::State(motor + ".omega", omega);
-    r.drive_inertia_param = motor + ".drive_inertia";
+    // The rotor owns h = (I_r + s J r) Ω of everything spinning with Ω; the
+    // motor's s J r is its parameter drive_momentum (propulsion_model.hpp).
+    r.drive_momentum_param = motor + ".drive_momentum";
   } else {
     Fail(*spc, sp, "speed mode '" + mode + "' is not known (accepted: constant, control, state)");
   }
@@ -1073,7 +1075,7 @@ BladeElementRotorConfig BladeRotorConfig(const DiskRotorConfig& r, BladeElementR
   b.flap_stiffness = r.flap_stiffness;
   b.precone = r.precone;
   b.rotor_inertia = r.rotor_inertia;
-  b.drive_inertia_param = r.drive_inertia_param;
+  b.drive_momentum_param = r.drive_momentum_param;
   b.body_accelerations = r.body_accelerations;
   b.theta0 = r.theta0, b.theta1c = r.theta1c, b.theta1s = r.theta1s;
   b.theta0_effector = r.theta0_effector;

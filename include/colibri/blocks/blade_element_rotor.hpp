@@ -194,7 +194,7 @@ struct BladeElementRotorConfig {
   double flap_inertia = 0.0;  ///< I_β about the hinge, kg m²
   double flap_moment = 0.0;   ///< S_β about the hinge, kg m
   double rotor_inertia = 0.0;  ///< kg m², polar, everything spinning (blades included)
-  std::string drive_inertia_param;  ///< as DiskRotorConfig
+  std::string drive_momentum_param;  ///< as DiskRotorConfig
   /// Read d/dt of the body rates (false on a clamped body: ω̇ = 0).
   bool body_accelerations = true;
 

@@ -143,8 +143,7 @@ BladeElementRotor::Loads<T> BladeElementRotor::CalcLoads(const EvalContext& ctx,
   out.torque = -m_aero[2];
   Vector3<T> f_h = f_aero + f_flap;
   Vector3<T> m_h = m_aero + m_flap;
-  const T spin_inertia =
-      ref_drive_inertia_ >= 0 ? c.rotor_inertia + in.ref(ref_drive_inertia_) : T(c.rotor_inertia);
+  const T spin_inertia = SpinMomentum(in, c.rotor_inertia);
   // z_H: the drive's reaction −(Q_A + I_r Ω̇) plus the flap-motion torque.
   m_h[2] = -out.torque + m_flap[2] - spin_inertia * omega_dot;
   const Vector3<T> h(T(0), T(0), spin_inertia * omega);

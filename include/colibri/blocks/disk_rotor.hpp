@@ -82,10 +82,11 @@ struct DiskRotorConfig {
   double drag0 = 0.01;       ///< c_d at zero lift
   double drag2 = 0.0;        ///< c_d growth: c_d = d₀ + d₂ sin²α
   double rotor_inertia = 0.0;  ///< kg m², polar, of everything spinning with Ω
-  /// Speed mode `state`: a parameter holding the drive's own spinning inertia
-  /// referred to the rotor shaft (a propulsion model's `<name>.drive_inertia`);
-  /// the rotor adds it to `rotor_inertia` in h and in the drive reaction.
-  std::string drive_inertia_param;
+  /// Speed mode `state`: a parameter holding the angular momentum per unit
+  /// rotor speed of the drive's own spinning parts, s J r (a propulsion
+  /// model's `<name>.drive_momentum`); the rotor adds it to `rotor_inertia` in
+  /// h and in the drive reaction (RotorBlock::SpinMomentum).
+  std::string drive_momentum_param;
 
   double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  ///< rad, fixed pitch values
   /// Effector names when pitch is mixed (empty: the fixed value, a parameter).

@@ -123,8 +123,7 @@ DiskRotor::Loads<T> DiskRotor::CalcLoads(const EvalContext& ctx, const LocalView
   }
   // Shaft torque reaches the airframe through the drive: −(Q_A + I_r Ω̇) ẑ_H;
   // gyroscopic moment of the spinning parts: −ω_H × h_H, h_H = I_r Ω ẑ_H.
-  const T spin_inertia =
-      ref_drive_inertia_ >= 0 ? c.rotor_inertia + in.ref(ref_drive_inertia_) : T(c.rotor_inertia);
+  const T spin_inertia = SpinMomentum(in, c.rotor_inertia);
   m_body_h[2] = -out.torque - spin_inertia * omega_dot;
   // A hinged rotor's blades (polar inertia N_b I_β about the shaft, central
   // hinge) transmit their own gyroscopic moment through the flap equation and

@@ -4,11 +4,11 @@
 ///
 /// The configuration fields both models spell alike — pose and sense, the
 /// speed source (SPEC §3), fixed or mixed swashplate pitch, the body read,
-/// the drive inertia of speed mode `state`, the coaxial partner — are checked,
+/// the drive's angular momentum in speed mode `state`, the coaxial partner — are checked,
 /// declared and read here once: the constant-speed and pitch parameters, the
 /// references to the body (u v w p q r φ θ ψ z and, for flapping blades, the
 /// derivatives of p q r), to the speed signal (and its derivative in mode
-/// `state`), to mixed pitch effectors, to the drive inertia and to the
+/// `state`), to mixed pitch effectors, to the drive's angular momentum and to the
 /// partner's v0, and the outputs omega, rpm, power, ct, cp, ct_over_sigma and
 /// lambda_i. Hub motion relative to the air is expressed in the hub frame H of
 /// rotor_common.hpp (G = R_BL diag(−1, ±1, −1); vectors v_H = Gᵀ v_B,
@@ -98,7 +98,7 @@ class RotorBlock : public Block {
     }
     for (int k = 0; k < 3; ++k)
       if (!eff[k]->empty()) ref_theta_[k] = DeclareRef(*eff[k]);
-    if (!c.drive_inertia_param.empty()) ref_drive_inertia_ = DeclareRef(c.drive_inertia_param);
+    if (!c.drive_momentum_param.empty()) ref_drive_momentum_ = DeclareRef(c.drive_momentum_param);
     if (c.inflow.is_coaxial()) {
       delta_ = inflow::CoaxialCoefficient(c.inflow.coaxial);
       spacing_ = c.inflow.coaxial.spacing;
@@ -140,6 +140,19 @@ class RotorBlock : public Block {
       throw ModelError(name() + ": rotor speed " + std::to_string(ValueOf(omega)) +
                        " rad/s is below the minimum " + std::to_string(omega_min_) + " rad/s");
     return omega;
+  }
+
+  /// Angular momentum per unit rotor speed of everything spinning with Ω
+  /// [kg m²]: I_r + s J r, the rotor's `rotor_inertia` plus, in speed mode
+  /// `state`, the drive's `<motor>.drive_momentum` (s J r for a motor of inertia
+  /// J geared r : 1 turning in the sense s = ±1 relative to the rotor;
+  /// propulsion_model.hpp). It is the factor of Ω in h = (I_r + s J r) Ω ẑ_H and
+  /// of Ω̇ in the drive reaction −(Q_A + (I_r + s J r) Ω̇) ẑ_H — not the
+  /// reflected inertia I_r + J r² of the speed equation, which the motor owns.
+  template <typename T>
+  T SpinMomentum(const LocalView<T>& in, double rotor_inertia) const {
+    return ref_drive_momentum_ >= 0 ? rotor_inertia + in.ref(ref_drive_momentum_)
+                                    : T(rotor_inertia);
   }
 
   /// Speed, pitch, density and the hub's motion relative to the air (wind
@@ -199,7 +212,7 @@ class RotorBlock : public Block {
   int p_omega_ = -1, p_theta_[3] = {-1, -1, -1};
   int ref_body_ = -1, ref_body_dot_ = -1, ref_omega_ = -1, ref_omega_dot_ = -1;
   int ref_theta_[3] = {-1, -1, -1};
-  int ref_drive_inertia_ = -1, ref_partner_ = -1;
+  int ref_drive_momentum_ = -1, ref_partner_ = -1;
   double delta_ = 0.0;
 
  private:

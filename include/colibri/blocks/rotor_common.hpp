@@ -30,12 +30,17 @@
 /// its sense. The drive reaction on the airframe is −(Q_A + I_r Ω̇) about z_H,
 /// i.e. a `ccw` rotor yaws a level airframe nose-right (+N in FRD).
 ///
-/// **Angular momentum.** The rotor block owns h = I_r Ω ẑ_H of its spinning
-/// parts (rotor and geared drive); the airframe feels −ω × h and the drive
-/// reaction. In speed mode `control` Ω is algebraic in the pilot inputs and has
-/// no derivative: the I_r Ω̇ term is then neglected (a step in commanded speed
-/// would make it impulsive); in mode `state` Ω̇ is the propulsion state's
-/// derivative and the term is kept.
+/// **Angular momentum.** The rotor block owns h = I_spin Ω ẑ_H of its spinning
+/// parts (rotor and drive); the airframe feels −ω × h and the drive reaction
+/// −(Q_A + I_spin Ω̇) ẑ_H (the stator, gear-housing and bearing reactions
+/// summed). I_spin = I_r + s J r (RotorBlock::SpinMomentum): a motor of inertia
+/// J geared r : 1 spins at r Ω in the sense s = ±1 relative to the rotor, so its
+/// angular momentum is J s r Ω — not J r² Ω; J r² is the reflected inertia of
+/// the speed equation (I_r + J r²) Ω̇ = r Q_m − Q_A, which the propulsion model
+/// owns (propulsion_model.hpp). In speed mode `control` Ω is algebraic in the
+/// pilot inputs and has no derivative: the I_r Ω̇ term is then neglected (a step
+/// in commanded speed would make it impulsive); in mode `state` Ω̇ is the
+/// propulsion state's derivative and the term is kept.
 
 #include <string>
 
