@@ -48,9 +48,11 @@ if(TARGET plugin_plugin_loader_test)
   add_dependencies(plugin_plugin_loader_test colibri_broken_plugins malpica_dc_motor
                    dc_motor_inductance)
 endif()
-if(TARGET propulsion_dc_motor_test)
-  add_dependencies(propulsion_dc_motor_test malpica_dc_motor dc_motor_inductance)
-endif()
+foreach(t propulsion_dc_motor_test propulsion_geared_drive_test)
+  if(TARGET ${t})
+    add_dependencies(${t} malpica_dc_motor dc_motor_inductance)
+  endif()
+endforeach()
 
 # A propulsion plugin built out of tree: install this build to a scratch prefix,
 # build examples/custom_motor_plugin against it (find_package + colibri_add_plugin),
