@@ -112,7 +112,8 @@ endif()
 # The installed colibri finds the plugin folder next to its own library
 # (<prefix>/lib/colibri/plugins), wherever --install put it, and loads the
 # shipped plugin from there rather than from the build tree.
-string(REGEX MATCH "malpica_dc_motor 1\\.0\\.0, ([^)]*)\\)" _ "${listing}")
+# (Any version of it: what is checked here is where it was loaded from.)
+string(REGEX MATCH "malpica_dc_motor [0-9]+\\.[0-9]+\\.[0-9]+, ([^)]*)\\)" _ "${listing}")
 message(STATUS "installed colibri loads malpica_dc_motor from ${CMAKE_MATCH_1}")
 file(REAL_PATH "${prefix}" real_prefix)
 string(FIND "${CMAKE_MATCH_1}" "${real_prefix}/" at)
