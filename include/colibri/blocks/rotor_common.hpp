@@ -30,12 +30,18 @@
 /// its sense. The drive reaction on the airframe is −(Q_A + I_r Ω̇) about z_H,
 /// i.e. a `ccw` rotor yaws a level airframe nose-right (+N in FRD).
 ///
-/// **Angular momentum.** The rotor block owns h = I_r Ω ẑ_H of its spinning
+/// **Angular momentum.** The rotor block owns h = I_spin Ω ẑ_H of its spinning
 /// parts (rotor and drive); the airframe feels −ω × h and the drive reaction
-/// −I_r Ω̇ ẑ_H, so that airframe plus rotors conserve angular momentum in every
-/// speed mode. That needs Ω̇: in mode `state` it is the propulsion state's
-/// derivative; in mode `control` the commanded speed Ω_c (the mixer's effector)
-/// is reached through a first-order speed loop — what an ESC's governor does —
+/// −(Q_A + I_spin Ω̇) ẑ_H (the stator, gear-housing and bearing reactions
+/// summed), so that airframe plus rotors conserve angular momentum in every
+/// speed mode. I_spin = I_r + s J r (RotorBlock::SpinMomentum): a motor of
+/// inertia J geared r : 1 spins at r Ω in the sense s = ±1 relative to the
+/// rotor, so its angular momentum is J s r Ω — not J r² Ω; J r² is the
+/// reflected inertia of the speed equation (I_r + J r²) Ω̇ = r Q_m − Q_A, which
+/// the propulsion model owns (propulsion_model.hpp). The reaction needs Ω̇: in
+/// mode `state` it is the propulsion state's derivative; in mode `control` the
+/// commanded speed Ω_c (the mixer's effector) is reached through a first-order
+/// speed loop — what an ESC's governor does —
 ///     τ_Ω Ω̇ + Ω − Ω_c = 0,
 /// with the rotor's own differential state `<rotor>.speed` = Ω and the tunable
 /// parameter `<rotor>.speed_time_constant` τ_Ω (default 0.02 s, see
