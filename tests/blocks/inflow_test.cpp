@@ -719,17 +719,23 @@ TEST(BladeElementPittPeters, CoupledHoverTimeConstantFromASimulatedStep) {
 }
 
 // Blade rotor for forward flight: Rotor()'s geometry with cyclic pitch, so that
-// every harmonic of the inflow is forced.
+// every harmonic of the inflow is forced, and a root cutout of 0.2 R: the
+// reverse-flow circle r < μ |sin ψ| (μ = 0.15 below) then lies inside the
+// cutout, U_T > 0 at every station, and the small-angle loads stay the
+// trigonometric polynomials that the test below relies on (with reverse flow
+// they carry |U_T|, which is not one).
 BladeElementRotorConfig ForwardBladeRotor(InflowModel model) {
   BladeElementRotorConfig c = BladeRotor(model);
   c.theta1s = -0.04;
   c.theta1c = 0.015;
+  c.root_cutout = 0.2;
   return c;
 }
 DiskRotorConfig ForwardDiskRotor(InflowModel model) {
   DiskRotorConfig c = Rotor(model);
   c.theta1s = -0.04;
   c.theta1c = 0.015;
+  c.root_cutout = 0.2;
   return c;
 }
 
