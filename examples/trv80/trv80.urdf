@@ -97,24 +97,24 @@
     <origin xyz="-0.32562 -0.20026 0" rpy="0 0 -2.590208"/>
   </joint>
 
-  <!-- Motor stations: 0.75 kg each at the hub: the motor 0.60 kg (a cylinder
+  <!-- Motor stations: 0.67 kg each at the hub: the motor 0.60 kg (a cylinder
        of radius 50 mm and height 50 mm: ixx = m (3 r^2 + h^2) / 12 = 0.0005,
-       izz = m r^2 / 2 = 0.00075), the two 40 g blades of
-       components/trv80_rotor.xml (their whole mass is here, the rotor block
-       adds only the loads of their flapping), hub, blade grips and ESC
-       0.07 kg (polar inertia 0.00026). The blades as the time-mean of a
-       two-bladed rotor: izz = 2 I_z, ixx = iyy = I_z with the polar inertia of
-       one blade I_z = M (eR)^2 + 2 eR S_beta + I_beta = 0.001689 kg m^2; the
-       hub as a flat ring (ixx = iyy = izz / 2). The rotor's rotor_inertia
-       (0.00364) is the blades' and the hub's polar part of izz. Sums:
-       ixx = iyy = 0.0005 + 0.001689 + 0.00013 = 0.002319,
-       izz = 0.00075 + 0.003378 + 0.00026 = 0.004388.
-       rpy 0: the shaft -z_L points up. -->
+       izz = m r^2 / 2 = 0.00075), hub, blade grips and ESC 0.07 kg (polar
+       inertia 0.00026, as a flat ring ixx = iyy = izz / 2 = 0.00013). Sums:
+       ixx = iyy = 0.0005 + 0.00013 = 0.00063, izz = 0.00075 + 0.00026 = 0.00101.
+       NOT here: the two 40 g blades of components/trv80_rotor.xml. The
+       individual-blade rotor owns their mass and inertia (their weight, their
+       inertial loads blade by blade, the 2/rev moments of a two-bladed rotor
+       included: blade_element_rotor.hpp); in a link they would be counted
+       twice. The 8 x 2 x 0.040 = 0.64 kg of blades bring the aircraft to
+       trv80.md's 27.99 kg. The rotor's rotor_inertia (0.00364) is the
+       blades' and the hub's polar inertia (the blades' part the rotor takes
+       from its blade parameters). rpy 0: the shaft -z_L points up. -->
   <link name="rotor1_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor1_mount" type="fixed">
@@ -125,8 +125,8 @@
   <link name="rotor2_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor2_mount" type="fixed">
@@ -137,8 +137,8 @@
   <link name="rotor3_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor3_mount" type="fixed">
@@ -149,8 +149,8 @@
   <link name="rotor4_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor4_mount" type="fixed">
@@ -161,8 +161,8 @@
   <link name="rotor5_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor5_mount" type="fixed">
@@ -173,8 +173,8 @@
   <link name="rotor6_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor6_mount" type="fixed">
@@ -185,8 +185,8 @@
   <link name="rotor7_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor7_mount" type="fixed">
@@ -197,8 +197,8 @@
   <link name="rotor8_link">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <mass value="0.75"/>
-      <inertia ixx="0.002319" ixy="0" ixz="0" iyy="0.002319" iyz="0" izz="0.004388"/>
+      <mass value="0.67"/>
+      <inertia ixx="0.00063" ixy="0" ixz="0" iyy="0.00063" iyz="0" izz="0.00101"/>
     </inertial>
   </link>
   <joint name="rotor8_mount" type="fixed">

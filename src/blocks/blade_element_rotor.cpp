@@ -66,6 +66,21 @@ BladeElementRotor::BladeElementRotor(BladeElementRotorConfig config)
   m_blade_ = c.blade_mass;
   i_beta_ = c.flap_inertia > 0.0 ? c.flap_inertia : c.blade_mass * len * len / 3.0;
   s_beta_ = c.flap_moment > 0.0 ? c.flap_moment : c.blade_mass * len / 2.0;
+  // The blades' polar inertia at the precone angle, N_b (M (eR)² + 2 eR S_β cos β_p
+  // + I_β cos² β_p): rotor_inertia (everything spinning) must include it; the
+  // rest is the hub's, whose angular momentum the rotor adds as a whole (the
+  // blades' is in their own inertial loads, blade by blade).
+  {
+    const double blades = c.num_blades * BladePolarInertia(c.precone);
+    // 0 (not given): nothing but the blades spins.
+    if (c.rotor_inertia == 0.0) c.rotor_inertia = blades;
+    Require(c.rotor_inertia >= blades * (1.0 - 1e-9), n,
+            "rotor_inertia (" + std::to_string(c.rotor_inertia) +
+                " kg m^2, everything spinning with the rotor) must include the blades' polar "
+                "inertia, " + std::to_string(blades) + " kg m^2 from blade_mass, flap_moment and "
+                "flap_inertia");
+    hub_inertia_ = std::max(0.0, c.rotor_inertia - blades);
+  }
   if (c.flap == FlapModel::kHinged) {
     Require(i_beta_ > 0.0, n, "a hinged rotor needs blade_mass > 0 kg or flap_inertia > 0 kg m^2");
     Require(c.hinge_offset == 0.0 || s_beta_ > 0.0, n,
@@ -216,8 +231,18 @@ BladeElementRotor::BladeElementRotor(BladeElementRotorConfig config)
     (void)k;
   }
 
+  load_torque_ = alg("load_torque", "N m", 0.1 * force_ref * c.radius, 0.1 * force_ref * c.radius,
+                     "torque on the drive: Q_A plus the blades' inertial torque beyond their "
+                     "nominal polar inertia (flap Coriolis)");
   DeclareSpeedState(c);
-  DeclareRotorInputs(c, c.flap == FlapModel::kHinged && c.body_accelerations);
+  // The blades' inertial loads read the body's angular accelerations (and,
+  // with blade mass, its translational ones) on a free body.
+  const bool inertial = m_blade_ > 0.0 || i_beta_ > 0.0 || s_beta_ > 0.0;
+  DeclareRotorInputs(c, c.body_accelerations && (c.flap == FlapModel::kHinged || inertial));
+  if (c.body_accelerations && m_blade_ > 0.0) {
+    ref_vdot_ = num_refs();
+    for (const char* s : {"u", "v", "w"}) DeclareRef(c.body + "." + s, RefKind::kDerivative);
+  }
   DeclareRotorOutputs(" (thrust-weighted)");
   DeclareOutput({n + ".beta0", "rad", "coning, multiblade (1/Nb) sum beta_k"});
   DeclareOutput({n + ".beta1c", "rad", "multiblade (2/Nb) sum beta_k cos psi_k"});

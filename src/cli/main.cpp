@@ -378,8 +378,15 @@ int Run(Args& a) {
   if (a.command == "info") {
     std::printf("aircraft '%s' from %s (frame %s, base link %s)\n", d.name.c_str(), d.file.c_str(),
                 d.frame.c_str(), d.base_link.c_str());
-    std::printf("mass %.6g kg, CG in the base frame (%.6g, %.6g, %.6g) m\n", d.body.mass, d.cg[0],
-                d.cg[1], d.cg[2]);
+    double blades = 0.0;  // individual-blade rotors own their blades' mass
+    for (const auto& r : d.rotors)
+      if (r.model == "blades") blades += r.config.num_blades * r.blades.blade_mass;
+    std::printf("mass %.6g kg, CG in the base frame (%.6g, %.6g, %.6g) m\n", d.body.mass + blades,
+                d.cg[0], d.cg[1], d.cg[2]);
+    if (blades > 0.0)
+      std::printf("  of which %.6g kg in the URDF links (rigid body, its CG above) and %.6g kg of "
+                  "blades owned by the individual-blade rotors\n",
+                  d.body.mass, blades);
     std::printf("%s", ac->Describe().c_str());
     if (d.has_mixer) {
       std::printf("effectors:");

@@ -22,6 +22,10 @@ std::string SourceLocation::ToString() const {
 }
 
 namespace {
+BladeElementRotorConfig BladeRotorConfig(const DiskRotorConfig& r, BladeElementRotorConfig b);
+}  // namespace
+
+namespace {
 
 using tinyxml2::XMLElement;
 constexpr const char* kPrefix = "colibri:";
@@ -894,6 +898,23 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
       Fail(c, e, "rotor '" + pc.rotor + "' must declare <colibri:speed mode=\"state\" propulsion=\"" +
                      pc.name + "\"> to be driven by it");
     pc.rotor_inertia = driven->config.rotor_inertia;
+    // An individual-blade rotor loads its drive with Q_A plus the blades'
+    // inertial torque (blade_element_rotor.hpp): its load_torque state.
+    if (driven->model == "blades") {
+      pc.load_torque = pc.rotor + ".load_torque";
+      // rotor_inertia not given: the blades' own polar inertia, as the rotor
+      // block takes it (blade_element_rotor.hpp), so that the motor's speed
+      // equation carries the same inertia. A configuration the block refuses
+      // is reported when it is built.
+      if (pc.rotor_inertia == 0.0) {
+        try {
+          pc.rotor_inertia = BladeElementRotor(BladeRotorConfig(driven->config, driven->blades))
+                                 .config()
+                                 .rotor_inertia;
+        } catch (const ConfigError&) {
+        }
+      }
+    }
     pc.omega_nominal = driven->config.speed.omega;
     pc.input = OptionalAttribute(e, "input", pc.name + ".voltage");
     pc.where = pd.where.ToString();

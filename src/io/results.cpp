@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "colibri/blocks/blade_element_rotor.hpp"
 #include "colibri/blocks/disk_rotor.hpp"
 #include "colibri/blocks/mixer.hpp"
 #include "colibri/blocks/rigid_body.hpp"
@@ -92,6 +93,9 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
   double mass = 0.0;
   for (int b = 0; b < ac.num_blocks(); ++b) {
     if (const auto* body = dynamic_cast<const RigidBody*>(&ac.block(b))) mass += body->config().mass;
+    // An individual-blade rotor owns its blades' mass (blade_element_rotor.hpp).
+    if (const auto* be = dynamic_cast<const BladeElementRotor*>(&ac.block(b)))
+      mass += be->config().num_blades * be->config().blade_mass;
     if (!dynamic_cast<const Mixer*>(&ac.block(b))) continue;
     for (int i = 0; i < ac.block(b).num_states(); ++i) {
       const int s = ac.state_offset(b) + i;

@@ -43,7 +43,8 @@ PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string mod
   s.description = "rotor speed (propulsion state)";
   omega_ = DeclareState(s);
   input_ref_ = DeclareRef(input_);
-  torque_ref_ = DeclareRef(config_.rotor + ".torque");
+  torque_ref_ =
+      DeclareRef(config_.load_torque.empty() ? config_.rotor + ".torque" : config_.load_torque);
   drive_inertia_param_ = DeclareParam({DriveInertiaName(), "kg m^2", drive.reflected,
                                        "drive inertia referred to the rotor shaft, J r^2"});
   drive_momentum_param_ =

@@ -77,9 +77,14 @@ BladeElementRotorConfig Helicopter() {
   return c;
 }
 
+// The closed forms below (flap frequency, coning, harmonic balance, the disk
+// rotor) have no gravity: the blades' weight, which the rotor owns (their mass
+// is not in a rigid body), is switched off here and tested on its own
+// (BladeInertia.* below).
 Environment Air(double rho = kRho) {
   Environment e;
   e.fixed_density = rho;
+  e.gravity = 0.0;
   return e;
 }
 
@@ -623,12 +628,13 @@ TEST(BladeElementRotor, ExactJacobianMatchesFiniteDifferences) {
   c.flap_stiffness = 3.0e4;
   c.flap_damping = 200.0;
   c.precone = 0.02;
-  c.rotor_inertia = 300.0;
+  c.rotor_inertia = 800.0;  // the four blades' 701 kg m² and a hub
   c.body_accelerations = true;
   c.theta1s_effector = "mixer.theta1s";
   c.speed = SpeedSource::Control("mixer.omega", kOmega);
   const BladeElementRotor rotor(c);
   Environment env = Air();
+  env.gravity = 9.80665;  // the blades' weight enters the loads and the flap rows
   env.wind_ned = Eigen::Vector3d(3.0, -2.0, 0.5);
   BlockHarness h(rotor, env);
   const char* refs[] = {"u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "z"};
@@ -637,7 +643,12 @@ TEST(BladeElementRotor, ExactJacobianMatchesFiniteDifferences) {
   h.SetRef("body.p", 0.3, colibri::RefKind::kDerivative);
   h.SetRef("body.q", -0.2, colibri::RefKind::kDerivative);
   h.SetRef("body.r", 0.1, colibri::RefKind::kDerivative);
+  h.SetRef("body.u", 0.4, colibri::RefKind::kDerivative);   // the hub's acceleration
+  h.SetRef("body.v", -0.3, colibri::RefKind::kDerivative);  // acts on the blades' mass
+  h.SetRef("body.w", 0.6, colibri::RefKind::kDerivative);
   h.SetRef("mixer.omega", kOmega * 1.02);
+  h.SetState("rotor.speed", kOmega * 1.01);  // the speed loop: Ω and Ω̇ (spin-up loads)
+  h.SetStateDot("rotor.speed", 2.5);
   h.SetRef("mixer.theta1s", -0.04);
   h.SetState("rotor.psi", 0.7);
   for (int k = 1; k <= 4; ++k) {

@@ -117,13 +117,38 @@ TEST(Trv80Description, EncodesTheDataFileGeometry) {
   }
 }
 
+// The two 40 g blades of each of the eight rotors as the time mean of a
+// two-bladed rotor about the aircraft's CG: at each hub p, the polar inertia
+// 2 I_z (I_z = M (eR)² + 2 eR S_β + I_β per blade) about the shaft and I_z
+// about each in-plane axis, plus the parallel-axis term 2M (p² 1 − p pᵀ).
+// The disk model's URDF carries them in its rotor links; the individual-blade
+// rotor owns them (blade_element_rotor.hpp), so trv80.urdf's links do not.
+Eigen::Matrix3d BladesTimeMean(const colibri::AircraftDescription& d, double* mass) {
+  const double mb = 0.040, len = (1 - kE) * kR, ib = mb * len * len / 3, sb = mb * len / 2;
+  const double iz = mb * kE * kR * kE * kR + 2 * kE * kR * sb + ib;
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  *mass = 0.0;
+  for (const auto& rd : d.rotors) {
+    const Eigen::Vector3d p = rd.config.position;
+    sum += Eigen::Vector3d(iz, iz, 2 * iz).asDiagonal();
+    sum += 2 * mb * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+    *mass += 2 * mb;
+  }
+  return sum;
+}
+
 TEST(Trv80Description, BladeAndDiskFilesDifferOnlyInTheRotorModel) {
-  // trv80_disk.urdf is trv80.urdf with the disk component: the same mass
-  // properties and rotor geometry, parsed from separate files (exact).
+  // trv80_disk.urdf is trv80.urdf with the disk component: the same rotor
+  // geometry, parsed from separate files (exact), and the same aircraft mass
+  // properties once the individual-blade rotors' own blades are added to the
+  // blade file's rigid body (the URDF writes the blades' share to 4-5 digits:
+  // 2e-6 kg m² per element and rotor, 8 rotors).
   const colibri::AircraftDescription b = colibri::ParseAircraftFile(kUrdf);
   const colibri::AircraftDescription d = colibri::ParseAircraftFile(kDiskUrdf);
-  EXPECT_EQ(b.body.mass, d.body.mass);
-  EXPECT_TRUE(b.body.inertia == d.body.inertia);
+  double blade_mass = 0.0;
+  const Eigen::Matrix3d blades = BladesTimeMean(b, &blade_mass);
+  EXPECT_NEAR(b.body.mass + blade_mass, d.body.mass, 1e-12);
+  EXPECT_LT((b.body.inertia + blades - d.body.inertia).cwiseAbs().maxCoeff(), 2e-5);
   ASSERT_EQ(d.rotors.size(), 8u);
   for (size_t k = 0; k < 8; ++k) {
     EXPECT_EQ(b.rotors[k].model, "blades");
@@ -140,8 +165,11 @@ TEST(Trv80Description, BladeAndDiskFilesDifferOnlyInTheRotorModel) {
 TEST(Trv80Description, InertiaIsTheDocumentedMassBreakdown) {
   const colibri::AircraftDescription d = colibri::ParseAircraftFile(kUrdf);
   // trv80.md: 61.7 lb = 27.99 kg. The URDF masses (fuselage 19.99, arms 4 x 0.5,
-  // stations 8 x 0.75) add up to it; rounding of the inputs only.
-  EXPECT_NEAR(d.body.mass, kMass, 1e-12);
+  // stations 8 x 0.67) and the rotors' own blades (8 x 2 x 0.040) add up to
+  // it; rounding of the inputs only.
+  double blade_mass = 0.0;
+  const Eigen::Matrix3d blades = BladesTimeMean(d, &blade_mass);
+  EXPECT_NEAR(d.body.mass + blade_mass, kMass, 1e-12);
   // README.md's breakdown, recomputed here from its parts about the CG (which
   // is at the origin by symmetry):
   // fuselage box 19.99 kg, 0.60 x 0.40 x 0.30 m: I = m/12 (b^2 + c^2), ...
@@ -160,31 +188,30 @@ TEST(Trv80Description, InertiaIsTheDocumentedMassBreakdown) {
       expected += 0.5 * len2 / 3.0 * (Eigen::Matrix3d::Identity() - u * u.transpose()) +
                   0.5 * 0.02 * 0.02 * u * u.transpose();
     }
-  // eight 0.75 kg stations at the hubs (parallel axis), each with its own
-  // inertia: a 0.60 kg motor cylinder (radius 50 mm, height 50 mm), the
-  // time-mean of the two 40 g blades (polar inertia per blade about the shaft
-  // I_z = M (eR)^2 + 2 eR S_beta + I_beta, half of it about each in-plane
-  // axis) and the hub as a flat ring of polar inertia 0.00026.
-  const double mb = 0.040, len = (1 - kE) * kR, ib = mb * len * len / 3, sb = mb * len / 2;
-  const double iz = mb * kE * kR * kE * kR + 2 * kE * kR * sb + ib, ihub = 0.00026;
+  // eight 0.67 kg stations at the hubs (parallel axis), each with its own
+  // inertia: a 0.60 kg motor cylinder (radius 50 mm, height 50 mm) and the
+  // hub as a flat ring of polar inertia 0.00026 (the blades are the rotors').
+  const double ihub = 0.00026;
   const double mm = 0.60, rm = 0.05, hm = 0.05;
-  const Eigen::Matrix3d own = Eigen::Vector3d(mm * (3 * rm * rm + hm * hm) / 12 + iz + ihub / 2,
-                                              mm * (3 * rm * rm + hm * hm) / 12 + iz + ihub / 2,
-                                              0.5 * mm * rm * rm + 2 * iz + ihub)
+  const Eigen::Matrix3d own = Eigen::Vector3d(mm * (3 * rm * rm + hm * hm) / 12 + ihub / 2,
+                                              mm * (3 * rm * rm + hm * hm) / 12 + ihub / 2,
+                                              0.5 * mm * rm * rm + ihub)
                                   .asDiagonal();
   for (const auto& rd : d.rotors) {
     const Eigen::Vector3d p = rd.config.position;
-    expected += own + 0.75 * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+    expected += own + 0.67 * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
   }
   // The URDF writes each part's elements to 5-6 significant digits (e.g.
   // 0.41646 for 0.416458): at most 5e-6 kg m^2 per element and part, 13 parts.
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       EXPECT_NEAR(d.body.inertia(i, j), expected(i, j), 7e-5) << "element " << i << j;
-  // README.md states the result: diag(1.509, 3.600, 4.798) kg m^2.
-  EXPECT_NEAR(d.body.inertia(0, 0), 1.509, 5e-4);
-  EXPECT_NEAR(d.body.inertia(1, 1), 3.600, 5e-4);
-  EXPECT_NEAR(d.body.inertia(2, 2), 4.798, 5e-4);
+  // README.md states the aircraft's inertia, blades included as their time
+  // mean: diag(1.509, 3.600, 4.798) kg m^2 (to its 4 digits).
+  const Eigen::Matrix3d total = d.body.inertia + blades;
+  EXPECT_NEAR(total(0, 0), 1.509, 5e-4);
+  EXPECT_NEAR(total(1, 1), 3.600, 5e-4);
+  EXPECT_NEAR(total(2, 2), 4.798, 5e-4);
 }
 
 TEST(Trv80Description, BladeIsAPlausibleHinglessBladeAndOwnershipIsConsistent) {

@@ -75,7 +75,18 @@ TEST(RotorSpeedEquations, DeviationFormReproducesReportEquationNine) {
   ASSERT_TRUE(tp.converged && tm.converged);
   const double dq = (tp.op.x[ac->StateIndex("rotor2.torque")] - tm.op.x[ac->StateIndex("rotor2.torque")]) /
                     (2.0 * d * M_PI / 30.0);
-  const double inertia = kIr + kJ * kGear * kGear;
+  // The inertia the speed equation sees: I_r + J r², less what the coned
+  // blades' polar inertia lacks against its value at the precone angle
+  // (rotor_inertia is everything spinning at rest; the blades' own spin-up
+  // torque is in their inertial loads at the actual β0, blade_element_rotor.hpp):
+  // N_b [J_b(β0) − J_b(0)], J_b(β) = M (eR)² + 2 eR S_β cos β + I_β cos² β.
+  // Coning 0.9° makes that −2e-4 of the total (the test holds 1e-6).
+  const auto* r2 = dynamic_cast<const BladeElementRotor*>(ac->FindBlock("rotor2"));
+  ASSERT_NE(r2, nullptr);
+  double beta0 = 0.0;
+  for (int k = 1; k <= 2; ++k) beta0 += 0.5 * t.op.x[ac->StateIndex("rotor2.beta_" + std::to_string(k))];
+  const double inertia = kIr + kJ * kGear * kGear +
+                         2.0 * (r2->BladePolarInertia(beta0) - r2->BladePolarInertia(0.0));
   const double a = (kKe * kKe * kGear * kGear / kRa + kB * kGear * kGear + dq) / inertia;
   // Eq. (9)'s block of A: −a (to the central difference's 1e-6), the rest
   // exact (the clock rows are ψ̇ − Ω: entries 0 and 1 to round-off).

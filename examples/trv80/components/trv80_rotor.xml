@@ -26,7 +26,9 @@
      at 418 rad/s. Initial azimuth 0 for every rotor (README.md: the blades of
      each coaxial pair then cross over the body's x and y axes).
 
-     Ownership: the blades' mass is in the URDF rotor links (../trv80.urdf);
+     Ownership: this rotor block owns the blades' mass and inertia (their
+     weight and inertial loads, blade by blade); they are NOT in the URDF
+     rotor links (../trv80.urdf), which would count them twice.
      rotor_inertia is the polar inertia of everything that spins with the
      rotor except the motor's bell (the propulsion model's J): two blades
      2 (M (eR)^2 + 2 eR S_beta + I_beta) = 0.003378 and the hub 0.00026:

@@ -94,39 +94,55 @@
 /// For small β, ω = 0, in vacuum: β̈ + ν_β² Ω² β = K_β β_p / I_β with
 /// ν_β² = 1 + eR S_β/I_β + K_β/(I_β Ω²) = 1 + 3e/(2(1−e)) + K_β/(I_β Ω²) for a
 /// uniform blade (Padfield, *Helicopter Flight Dynamics*, 2nd ed., eq. 3.9;
-/// Johnson §9.2). With e = 0 this is DiskRotor's A-vector equation. Neglected:
-/// the hub's translational acceleration and gravity (ratio ~ a/(Ω²R), below
-/// 1 % for Ω²R > 100 g), blade lag and torsion, pitch–flap coupling. Rows:
+/// Johnson §9.2). With e = 0 this is DiskRotor's A-vector equation. The hub's
+/// translational acceleration and gravity add S_β a_H · n̂ to the bracket (the
+/// blade's weight lowers the coning by S_β g / (I_β ν_β² Ω²)). Neglected:
+/// blade lag and torsion, pitch–flap coupling. Rows:
 /// β̇ − β_dot = 0 and the equation above divided by I_β (units rad/s²).
 /// `flap = kRigid`: no blade states, β ≡ β_p, β̇ = 0.
 ///
-/// **Hub loads and ownership** (SPEC §5.1). The blades' mass and the mean
-/// inertia of the spinning rotor are in the URDF mass that the rigid body
-/// lumps; the rotor owns h = I_r Ω ẑ_H of everything spinning (rotor_inertia,
-/// blades included; plus the drive's inertia in speed mode `state`). So the
-/// true blade inertial load −∫ m a ds is split: the rigid-body part
-/// (ω̇ × ρ, ω × (ω × ρ), hub translation) is the rigid body's; the spin
-/// Coriolis part 2 ω × Ω(eR + s cos β) t̂ is the gyroscopic −ω_H × h; the
-/// Ω̇ t̂ part is the drive reaction −I_r Ω̇ ẑ_H (neglected in speed mode
-/// `control`, as DiskRotor). The rotor adds the rest, the loads of the flap
-/// motion relative to the spinning hub:
-///     a_f = −Ω²(eR + s cos β) ê_r − 2Ωβ̇ s sin β t̂ − β̇² s ê_b + β̈ s n̂ + 2β̇ s ω_H × n̂,
-///     F_f = −∫ m a_f ds,   M_f = −∫ m ρ × a_f ds
-/// (centrifugal forces included: they cancel between identical blades but give
-/// the hinge-offset hub moment of a flapped rotor, and a 1/rev force for
-/// Nb = 1). Hub loads: F_H = Σ_k (F_aero,k + F_f,k), M_H = Σ_k (M_aero,k + M_f,k)
-/// about the hub, except the z_H component which is the drive's:
-/// M_H,z = −Q_A + Σ_k M_f,k·ẑ_H − I_r Ω̇, then −ω_H × h. The blade spring and
+/// **Hub loads and ownership** (SPEC §5.1). The rotor owns its blades' mass
+/// and inertia: they must not be in the URDF links (which would count them
+/// twice; the disk model, by contrast, leaves its blades to the links). Each
+/// blade's whole inertial load and weight, with a_H the hub's absolute
+/// acceleration less gravity (v̇ + ω × v + ω̇ × r_hub + ω × (ω × r_hub) − g,
+/// v the body's inertial velocity),
+///     a = a_H + ρ̈_rel + 2 ω_H × ρ̇_rel + ω̇_H × ρ + ω_H × (ω_H × ρ),
+///     ρ̈_rel = Ω̇ (eR + s cos β) t̂ − Ω²(eR + s cos β) ê_r − 2Ωβ̇ s sin β t̂
+///             − β̇² s ê_b + β̈ s n̂,
+///     F_f = −∫ m a ds,   M_f = −∫ m ρ × a ds
+/// (a is linear in s, so with M, S_β, I_β the integrals are exact), is summed
+/// blade by blade: centrifugal forces (the hinge-offset hub moment of a
+/// flapped rotor, a 1/rev force for Nb = 1), the gyroscopic moment with its
+/// 2/rev part for Nb = 2 (J p Ω (−sin 2ψ, 1 + cos 2ψ) in a steady roll, as
+/// large as the mean), the blades' rigid-body inertia with its 2/rev part, the
+/// flap Coriolis torque and the blades' spin-up torque. The rest of the
+/// spinning parts — hub and geared drive, I_spin = (rotor_inertia − N_b J_b(β_p))
+/// + s J r, J_b(β) = M (eR)² + 2 eR S_β cos β + I_β cos² β — act as a whole:
+/// −I_spin Ω̇ ẑ_H and −ω_H × I_spin Ω ẑ_H. `rotor_inertia` stays everything
+/// spinning (blades included, at the precone angle: 0 means the blades' own;
+/// less is refused), since the speed equation of a propulsion model uses it.
+/// Hub loads: F_H = Σ_k (F_aero,k + F_f,k), M_H = Σ_k (M_aero,k + M_f,k)
+/// − I_spin Ω̇ ẑ_H − ω_H × I_spin Ω ẑ_H about the hub (the z_H part reaches
+/// the airframe through the drive's stator and mounts). The blade spring and
 /// damper are internal to the rotor (they act between blade and hub: their
 /// effect on the hub is in F_f, M_f and M_aero through the flap equation).
-/// Thrust = Σ_k F_aero,k·ẑ_H, Q_A = −Σ_k M_aero,k·ẑ_H (aerodynamic only). Body
-/// axes: F_B = G F_H, M_B = det G · G M_H + r_hub × F_B.
+/// Thrust = Σ_k F_aero,k·ẑ_H, Q_A = −Σ_k M_aero,k·ẑ_H (aerodynamic only: power,
+/// C_P, figure of merit). **Load torque** (the algebraic state `load_torque`,
+/// what a propulsion model's speed equation reads): the torque the shaft
+/// delivers to the blades, Q_A − Σ_k M_f,k·ẑ_H, less N_b J_b(β_p) Ω̇, which the
+/// speed equation's inertia already carries: Q_A plus the flap Coriolis torque
+/// (Σ −2 I_β Ω β̇ sin β cos β for e = 0) and the body-rate couplings; so
+/// M_H,z = −(load_torque + rotor_inertia Ω̇) for the blades and hub, as for any
+/// rotor. Body axes: F_B = G F_H, M_B = det G · G M_H + r_hub × F_B.
 ///
 /// | owns (differential) | psi [rad] (azimuth clock), beta_k [rad], beta_dot_k [rad/s] (k = 1…Nb)|
 /// | owns (inflow)       | lambda_i [-] (+ v0 [m/s] if coaxial) or v0 v1c v1s [m/s] (differential)|
-/// | owns (algebraic)    | thrust [N], torque [N m], Fx Fy Fz [N], Mx My Mz [N m]                 |
+/// | owns (algebraic)    | thrust [N], torque [N m], Fx Fy Fz [N], Mx My Mz [N m], load_torque [N m]|
+/// | owns (control mode) | speed [rad/s] (the speed loop, rotor_common.hpp)                        |
 /// | params              | omega (constant speed), theta0 theta1c theta1s (when not mixed)        |
-/// | reads               | body u v w p q r phi theta psi z, (d/dt p q r), Ω source, mixed pitch, |
+/// | reads               | body u v w p q r phi theta psi z, (d/dt p q r, and u v w with blade    |
+/// |                     | mass), Ω source, mixed pitch,                                          |
 /// |                     | (<partner>.v0 in a coaxial pair)                                       |
 /// | outputs             | omega, rpm, power, ct, cp, ct_over_sigma, lambda_i, beta0 beta1c beta1s|
 ///
@@ -134,6 +150,7 @@
 /// (2/Nb)Σβ_k cos ψ_k, (2/Nb)Σβ_k sin ψ_k (Johnson §8.4; a true coordinate
 /// transform only for Nb ≥ 3). Per-blade flapping is the states beta_k.
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -201,7 +218,9 @@ struct BladeElementRotorConfig {
   double blade_mass = 0.0;
   double flap_inertia = 0.0;  ///< I_β about the hinge, kg m²
   double flap_moment = 0.0;   ///< S_β about the hinge, kg m
-  double rotor_inertia = 0.0;  ///< kg m², polar, everything spinning (blades included)
+  /// kg m², polar, everything spinning (blades included, at the precone
+  /// angle); 0: the blades' own polar inertia (nothing else spins).
+  double rotor_inertia = 0.0;
   std::string drive_momentum_param;  ///< as DiskRotorConfig
   /// Read d/dt of the body rates (false on a clamped body: ω̇ = 0).
   bool body_accelerations = true;
@@ -235,11 +254,22 @@ class BladeElementRotor final : public RotorBlock {
   int torque_index() const { return torque_; }
   int force_index() const { return force_; }
   int moment_index() const { return moment_; }
+  int load_torque_index() const { return load_torque_; }
+  /// Polar inertia of the spinning parts other than the blades [kg m²]:
+  /// rotor_inertia less the blades' polar inertia at the precone angle.
+  double hub_inertia() const { return hub_inertia_; }
+  /// One blade's polar inertia about the shaft at flap angle β [kg m²]:
+  /// M (eR)² + 2 eR S_β cos β + I_β cos² β.
+  double BladePolarInertia(double beta) const {
+    const double er = config_.hinge_offset * config_.radius, cb = std::cos(beta);
+    return m_blade_ * er * er + 2.0 * er * s_beta_ * cb + i_beta_ * cb * cb;
+  }
 
   template <typename T>
   struct Loads {
     Vector3<T> force_b, moment_b;
     T thrust, torque, ct, omega, mu, lambda, rho;
+    T load_torque;      ///< Q_A + the blades' inertial torque beyond I_blades Ω̇ [N m]
     T c_roll, c_pitch;  ///< aerodynamic hub moment coefficients C_L, C_M (hub frame)
     T v_int;            ///< coaxial interference velocity [m/s] (0 outside a pair)
     T inflow[3];        ///< rows of the inflow states (num_inflow_states())
@@ -272,6 +302,9 @@ class BladeElementRotor final : public RotorBlock {
   BladeElementRotorConfig config_;
   double sigma_ = 0.0;
   double i_beta_ = 0.0, s_beta_ = 0.0, m_blade_ = 0.0;
+  double hub_inertia_ = 0.0;  // rotor_inertia less the blades' nominal polar inertia
+  int load_torque_ = -1;
+  int ref_vdot_ = -1;  // d/dt of body u v w (hub acceleration on the blades' mass)
   std::vector<Station> stations_;
   int psi_ = -1, beta_ = -1, lambda_ = -1, thrust_ = -1, torque_ = -1, force_ = -1, moment_ = -1;
   int num_inflow_ = 1;

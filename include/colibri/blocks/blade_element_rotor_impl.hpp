@@ -48,6 +48,25 @@ BladeElementRotor::Loads<T> BladeElementRotor::CalcLoads(const EvalContext& ctx,
   const double ib = i_beta_, sb_m = s_beta_, mb = m_blade_;
   const T psi = in.x(psi_);
   const T om2 = omega * omega;
+  // The hub's absolute acceleration less gravity, in H: what the blades' mass
+  // feels as a whole (v̇ + ω × v + ω̇ × r_hub + ω × (ω × r_hub) − g, body axes;
+  // v the body's inertial velocity, not the air-relative one).
+  Vector3<T> acc_hub = Vector3<T>::Zero();
+  if (mb > 0.0 || sb_m > 0.0) {
+    const int b = ref_body_;
+    const Vector3<T> v_b(in.ref(b + 0), in.ref(b + 1), in.ref(b + 2));
+    const Vector3<T> w_b(in.ref(b + 3), in.ref(b + 4), in.ref(b + 5));
+    const Matrix3<T> r_eb = RotationEarthFromBody(in.ref(b + 6), in.ref(b + 7), in.ref(b + 8));
+    Vector3<T> a_b = Cross(w_b, v_b) + Cross(w_b, Vector3<T>(Cross(w_b, pos)));
+    if (ref_vdot_ >= 0)
+      a_b += Vector3<T>(in.ref(ref_vdot_), in.ref(ref_vdot_ + 1), in.ref(ref_vdot_ + 2));
+    if (ref_body_dot_ >= 0)
+      a_b += Cross(Vector3<T>(in.ref(ref_body_dot_), in.ref(ref_body_dot_ + 1),
+                              in.ref(ref_body_dot_ + 2)),
+                   pos);
+    a_b -= r_eb.transpose() * Vector3<T>(T(0), T(0), T(ctx.env->gravity));
+    acc_hub = g.transpose() * a_b;
+  }
   const double tip_loss_k = 0.5 * c.num_blades;
 
   Vector3<T> f_aero = Vector3<T>::Zero(), m_aero = Vector3<T>::Zero();
@@ -126,15 +145,25 @@ BladeElementRotor::Loads<T> BladeElementRotor::CalcLoads(const EvalContext& ctx,
     f_aero += f_blade;
     m_aero += m_blade;
 
-    if (mb > 0.0 || ib > 0.0) {
-      // Loads of the flap motion relative to the spinning hub (header comment).
+    if (mb > 0.0 || ib > 0.0 || sb_m > 0.0) {
+      // The blade's whole inertial load and weight (header comment): with
+      // a = A0 + s A1 along the blade, ∫ m a ds = M A0 + S_β A1 and
+      // ∫ m s a ds = S_β A0 + I_β A1; F = −∫ m a ds, M = −∫ m ρ × a ds.
       const Vector3<T> wxn = Cross(w_h, n);
-      const Vector3<T> a1 = (-om2 * (e_r * mb + sb_m * cb)) * er +
-                            (-2.0 * omega * bdot * sb_m * sb) * t - (bdot * bdot * sb_m) * eb +
-                            (bddot * sb_m) * n + (2.0 * bdot * sb_m) * wxn;
-      const Vector3<T> a2 = (-om2 * (e_r * sb_m + ib * cb)) * er +
-                            (-2.0 * omega * bdot * ib * sb) * t - (bdot * bdot * ib) * eb +
-                            (bddot * ib) * n + (2.0 * bdot * ib) * wxn;
+      const T r1m = e_r * mb + sb_m * cb, r1s = e_r * sb_m + ib * cb;  // ∫ m (eR + s cos β) (s)
+      const Vector3<T> p0m = mb * hinge + sb_m * eb;  // ∫ m ρ ds
+      const Vector3<T> p0s = sb_m * hinge + ib * eb;  // ∫ m s ρ ds
+      // Relative motion: centrifugal, flap Coriolis, flap acceleration, spin-up.
+      Vector3<T> a1 = (-om2 * r1m) * er + (-2.0 * omega * bdot * sb_m * sb) * t -
+                      (bdot * bdot * sb_m) * eb + (bddot * sb_m) * n + (omega_dot * r1m) * t;
+      Vector3<T> a2 = (-om2 * r1s) * er + (-2.0 * omega * bdot * ib * sb) * t -
+                      (bdot * bdot * ib) * eb + (bddot * ib) * n + (omega_dot * r1s) * t;
+      // Coriolis of the body rate with the spin and flap rates, and the
+      // rigid-body terms of the hub's rotation and translation (and gravity).
+      a1 += 2.0 * Cross(w_h, Vector3<T>((omega * r1m) * t)) + (2.0 * bdot * sb_m) * wxn +
+            Cross(wdot_h, p0m) + Cross(w_h, Vector3<T>(Cross(w_h, p0m))) + mb * acc_hub;
+      a2 += 2.0 * Cross(w_h, Vector3<T>((omega * r1s) * t)) + (2.0 * bdot * ib) * wxn +
+            Cross(wdot_h, p0s) + Cross(w_h, Vector3<T>(Cross(w_h, p0s))) + sb_m * acc_hub;
       f_flap -= a1;
       m_flap -= Cross(hinge, a1) + Cross(eb, a2);
     }
@@ -142,7 +171,7 @@ BladeElementRotor::Loads<T> BladeElementRotor::CalcLoads(const EvalContext& ctx,
       const Vector3<T> p0 = sb_m * hinge + ib * eb;
       const Vector3<T> p1 = (omega * (e_r * sb_m + ib * cb)) * t + (bdot * ib) * n;
       const T body = (2.0 * Cross(w_h, p1) + Cross(wdot_h, p0) +
-                      Cross(w_h, Vector3<T>(Cross(w_h, p0))))
+                      Cross(w_h, Vector3<T>(Cross(w_h, p0))) + sb_m * acc_hub)
                          .dot(n);
       flap_rows[k] = bddot + (om2 * sb * (e_r * sb_m + ib * cb) + body +
                               c.flap_stiffness * (beta - c.precone) + c.flap_damping * bdot -
@@ -154,11 +183,21 @@ BladeElementRotor::Loads<T> BladeElementRotor::CalcLoads(const EvalContext& ctx,
   out.torque = -m_aero[2];
   Vector3<T> f_h = f_aero + f_flap;
   Vector3<T> m_h = m_aero + m_flap;
-  const T spin_inertia = SpinMomentum(in, c.rotor_inertia);
-  // z_H: the drive's reaction −(Q_A + I_r Ω̇) plus the flap-motion torque.
-  m_h[2] = -out.torque + m_flap[2] - spin_inertia * omega_dot;
+  // The blades' own inertia is in m_flap, blade by blade (their spin-up,
+  // gyroscopic and 2/rev moments included); the rest of the spinning parts —
+  // hub and geared drive, I_hub + s J r — act as a whole: the drive reaction
+  // −I_spin Ω̇ ẑ_H and the gyroscopic −ω_H × I_spin Ω ẑ_H. The z_H component
+  // −Q_A + m_flap,z − I_spin Ω̇ is what the drive's stator and mounts pass on.
+  const T spin_inertia = SpinMomentum(in, hub_inertia_);
+  m_h[2] -= spin_inertia * omega_dot;
   const Vector3<T> h(T(0), T(0), spin_inertia * omega);
   m_h -= Cross(w_h, h);
+  // The drive's load: the torque the shaft delivers to the blades, Q_A −
+  // m_flap,z, less the part I_blades Ω̇ that the speed equation's inertia
+  // (rotor_inertia, blades included) already carries — what is left is the
+  // flap Coriolis torque (the blades' polar inertia changing with β) and the
+  // body-rate couplings: it loads the drive, not the airframe directly.
+  out.load_torque = out.torque - m_flap[2] - (c.rotor_inertia - hub_inertia_) * omega_dot;
   out.force_b = g * f_h;
   out.moment_b = det_g_ * (g * m_h) + Cross(pos, out.force_b);
 
@@ -212,6 +251,7 @@ void BladeElementRotor::Residual(const EvalContext& ctx, const LocalView<T>& in,
   SpeedLoopRow(in, r);
   r[thrust_] = in.x(thrust_) - l.thrust;
   r[torque_] = in.x(torque_) - l.torque;
+  r[load_torque_] = in.x(load_torque_) - l.load_torque;
   for (int i = 0; i < 3; ++i) {
     r[force_ + i] = in.x(force_ + i) - l.force_b[i];
     r[moment_ + i] = in.x(moment_ + i) - l.moment_b[i];

@@ -76,6 +76,11 @@ struct DriveInertia {
 struct PropulsionConfig {
   std::string name;           ///< block name, e.g. "motor1"
   std::string rotor;          ///< the rotor it drives (reads "<rotor>.torque")
+  /// The state read as the load torque on the shaft; empty: "<rotor>.torque"
+  /// (Q_A). An individual-blade rotor's is "<rotor>.load_torque": Q_A plus the
+  /// blades' inertial torque beyond their nominal polar inertia (flap Coriolis),
+  /// blade_element_rotor.hpp.
+  std::string load_torque;
   double rotor_inertia = 0.0; ///< I_r of that rotor [kg m²]
   double omega_nominal = 0.0; ///< rad/s: initial value and scale of Ω
   std::string input;          ///< input signal; empty means "<name>.voltage"

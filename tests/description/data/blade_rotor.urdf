@@ -50,7 +50,7 @@
     <colibri:param name="tip_loss_factor" value="0.97"/>
     <colibri:param name="induced_power_factor" value="1.15"/>
     <colibri:param name="azimuth0" value="30" unit="deg"/>
-    <colibri:param name="rotor_inertia" value="12"/>
+    <colibri:param name="rotor_inertia" value="20"/>
     <colibri:param name="theta0" value="10" unit="deg"/>
     <colibri:param name="radial_points" value="10"/>
     <colibri:speed mode="constant">
