@@ -163,19 +163,36 @@ void Aircraft::ValidatePeriodicStates() {
       clocks_.push_back(i);
     }
   }
+  block_clock_.assign(blocks_.size(), -1);
   for (int i = 0; i < num_states(); ++i) {
     const StateSpec& s = state_specs_[i];
     if (s.clock.empty()) continue;
-    const std::string who = "state '" + s.name + "' of block '" + blocks_[state_block_[i]]->name() + "'";
+    const int b = state_block_[i];
+    const std::string who = "state '" + s.name + "' of block '" + blocks_[b]->name() + "'";
     const int c = Lookup(state_index_, s.clock);
     if (c < 0 || !state_specs_[c].azimuth_clock)
       throw ConfigError(who + " is declared periodic in '" + s.clock +
                         "', which is not an azimuth clock state");
-    if (s.num_blades < 1 || s.blade < 0 || s.blade >= s.num_blades)
+    // blade -1: a rotor state (periodic in ψ itself, not one blade's).
+    if (s.blade != -1 && (s.num_blades < 1 || s.blade < 0 || s.blade >= s.num_blades))
       throw ConfigError(who + " has blade " + std::to_string(s.blade) + " of " +
-                        std::to_string(s.num_blades) + "; need 0 <= blade < num_blades");
+                        std::to_string(s.num_blades) +
+                        "; need 0 <= blade < num_blades (a blade state) or blade = -1 (a rotor "
+                        "state)");
+    if (block_clock_[b] >= 0 && block_clock_[b] != c)
+      throw ConfigError(who + " is periodic in '" + s.clock + "', but the block's other periodic "
+                        "states are periodic in '" + state_specs_[block_clock_[b]].name +
+                        "': a block's periodic states share one clock (one rotor per block)");
+    block_clock_[b] = c;
     clock_of_[i] = c;
   }
+  // Cross-rotor reads (CrossRotorReads): a block of one clock reading a
+  // periodic state of another.
+  for (size_t b = 0; b < blocks_.size(); ++b)
+    for (ResolvedRef& r : resolved_[b])
+      r.cross = block_clock_[b] >= 0 &&
+                (r.source == RefSource::kState || r.source == RefSource::kStateDerivative) &&
+                clock_of_[r.index] >= 0 && clock_of_[r.index] != block_clock_[b];
 }
 
 int Aircraft::FindState(const std::string& n) const { return Lookup(state_index_, n); }
@@ -250,7 +267,7 @@ Workspace Aircraft::MakeWorkspace() const {
 }
 
 void Aircraft::Gather(int b, const double* xdot, const double* x, const double* u,
-                      const double* p, double* z) const {
+                      const double* p, double* z, const CrossRotorReads* cross) const {
   const Block& blk = *blocks_[b];
   const int ns = blk.num_states(), np = blk.num_params();
   const int so = state_offset_[b], po = param_offset_[b];
@@ -260,9 +277,10 @@ void Aircraft::Gather(int b, const double* xdot, const double* x, const double* 
   double* zr = z + 2 * ns + np;
   const auto& rr = resolved_[b];
   for (size_t k = 0; k < rr.size(); ++k) {
+    const bool c = cross && rr[k].cross;
     switch (rr[k].source) {
-      case RefSource::kState: zr[k] = x[rr[k].index]; break;
-      case RefSource::kStateDerivative: zr[k] = xdot[rr[k].index]; break;
+      case RefSource::kState: zr[k] = (c ? cross->x : x)[rr[k].index]; break;
+      case RefSource::kStateDerivative: zr[k] = (c ? cross->xdot : xdot)[rr[k].index]; break;
       case RefSource::kInput: zr[k] = u[rr[k].index]; break;
       case RefSource::kParam: zr[k] = p[rr[k].index]; break;
     }
@@ -271,10 +289,10 @@ void Aircraft::Gather(int b, const double* xdot, const double* x, const double* 
 
 void Aircraft::Residual(const EvalContext& ctx, const double* xdot, const double* x,
                         const double* u, const double* p, double* residual,
-                        Workspace& ws) const {
+                        Workspace& ws, const CrossRotorReads* cross) const {
   for (int b = 0; b < num_blocks(); ++b) {
     double* z = ws.z[b].data();
-    Gather(b, xdot, x, u, p, z);
+    Gather(b, xdot, x, u, p, z, cross);
     const Block& blk = *blocks_[b];
     double* r = residual + state_offset_[b];
     blk.CalcResidual(ctx, z, r);
@@ -295,12 +313,13 @@ Eigen::VectorXd Aircraft::Residual(const OperatingPoint& op, bool saturate) cons
 }
 
 void Aircraft::Outputs(const EvalContext& ctx, const double* xdot, const double* x,
-                       const double* u, const double* p, double* y, Workspace& ws) const {
+                       const double* u, const double* p, double* y, Workspace& ws,
+                       const CrossRotorReads* cross) const {
   for (int b = 0; b < num_blocks(); ++b) {
     const Block& blk = *blocks_[b];
     if (blk.num_outputs() == 0) continue;
     double* z = ws.z[b].data();
-    Gather(b, xdot, x, u, p, z);
+    Gather(b, xdot, x, u, p, z, cross);
     blk.CalcOutputs(ctx, z, y + output_offset_[b]);
   }
 }
@@ -316,7 +335,7 @@ Eigen::VectorXd Aircraft::Outputs(const OperatingPoint& op) const {
 // Adds block b's local Jacobian (rows starting at row0 of the global matrices)
 // into the global ∂/∂ẋ, ∂/∂x, ∂/∂u, ∂/∂p.
 void Aircraft::Scatter(int b, const Eigen::MatrixXd& local, int row0,
-                       SystemJacobians* jac) const {
+                       SystemJacobians* jac, bool cross) const {
   const Block& blk = *blocks_[b];
   const int ns = blk.num_states(), np = blk.num_params();
   const int so = state_offset_[b], po = param_offset_[b];
@@ -332,9 +351,12 @@ void Aircraft::Scatter(int b, const Eigen::MatrixXd& local, int row0,
       jac->dp.block(row0, po + c - 2 * ns, nrow, 1) += v;
     } else {
       const ResolvedRef& r = rr[c - 2 * ns - np];
+      const bool x = cross && r.cross;
       switch (r.source) {
-        case RefSource::kState: jac->dx.block(row0, r.index, nrow, 1) += v; break;
-        case RefSource::kStateDerivative: jac->dxdot.block(row0, r.index, nrow, 1) += v; break;
+        case RefSource::kState: (x ? jac->dx_cross : jac->dx).block(row0, r.index, nrow, 1) += v; break;
+        case RefSource::kStateDerivative:
+          (x ? jac->dxdot_cross : jac->dxdot).block(row0, r.index, nrow, 1) += v;
+          break;
         case RefSource::kInput: jac->du.block(row0, r.index, nrow, 1) += v; break;
         case RefSource::kParam: jac->dp.block(row0, r.index, nrow, 1) += v; break;
       }
@@ -343,24 +365,26 @@ void Aircraft::Scatter(int b, const Eigen::MatrixXd& local, int row0,
 }
 
 namespace {
-void ResizeZero(SystemJacobians* jac, int rows, int n, int m, int np) {
+void ResizeZero(SystemJacobians* jac, int rows, int n, int m, int np, bool cross) {
   jac->dxdot.setZero(rows, n);
   jac->dx.setZero(rows, n);
   jac->du.setZero(rows, m);
   jac->dp.setZero(rows, np);
+  jac->dxdot_cross.setZero(cross ? rows : 0, cross ? n : 0);
+  jac->dx_cross.setZero(cross ? rows : 0, cross ? n : 0);
 }
 }  // namespace
 
 void Aircraft::Jacobians(const EvalContext& ctx, const double* xdot, const double* x,
                          const double* u, const double* p, SystemJacobians* jac,
-                         Workspace& ws) const {
+                         Workspace& ws, const CrossRotorReads* cross) const {
   RequireFinalized("Jacobians");
-  ResizeZero(jac, num_states(), num_states(), num_inputs(), num_params());
+  ResizeZero(jac, num_states(), num_states(), num_inputs(), num_params(), cross != nullptr);
   for (int b = 0; b < num_blocks(); ++b) {
     double* z = ws.z[b].data();
-    Gather(b, xdot, x, u, p, z);
+    Gather(b, xdot, x, u, p, z, cross);
     CalcLocalJacobian(*blocks_[b], ctx, z, false, ws.local_jac[b], ws.scratch[b]);
-    Scatter(b, ws.local_jac[b], state_offset_[b], jac);
+    Scatter(b, ws.local_jac[b], state_offset_[b], jac, cross != nullptr);
   }
 }
 
@@ -375,15 +399,15 @@ SystemJacobians Aircraft::Jacobians(const OperatingPoint& op, bool saturate) con
 
 void Aircraft::OutputJacobians(const EvalContext& ctx, const double* xdot, const double* x,
                                const double* u, const double* p, SystemJacobians* jac,
-                               Workspace& ws) const {
+                               Workspace& ws, const CrossRotorReads* cross) const {
   RequireFinalized("OutputJacobians");
-  ResizeZero(jac, num_outputs(), num_states(), num_inputs(), num_params());
+  ResizeZero(jac, num_outputs(), num_states(), num_inputs(), num_params(), cross != nullptr);
   for (int b = 0; b < num_blocks(); ++b) {
     if (blocks_[b]->num_outputs() == 0) continue;
     double* z = ws.z[b].data();
-    Gather(b, xdot, x, u, p, z);
+    Gather(b, xdot, x, u, p, z, cross);
     CalcLocalJacobian(*blocks_[b], ctx, z, true, ws.local_out[b], ws.scratch[b]);
-    Scatter(b, ws.local_out[b], output_offset_[b], jac);
+    Scatter(b, ws.local_out[b], output_offset_[b], jac, cross != nullptr);
   }
 }
 

@@ -65,14 +65,31 @@ struct SystemJacobians {
   Eigen::MatrixXd dx;     ///< ∂F/∂x
   Eigen::MatrixXd du;     ///< ∂F/∂u
   Eigen::MatrixXd dp;     ///< ∂F/∂p
+  /// With `CrossRotorReads` only: the derivatives with respect to the values
+  /// read from `CrossRotorReads::xdot` / `x` (columns = states); zero-sized
+  /// otherwise.
+  Eigen::MatrixXd dxdot_cross, dx_cross;
+};
+
+/// Separate values for the *cross-rotor reads*: a block whose periodic states
+/// belong to clock c (one rotor) reading a periodic state of another clock
+/// c′ ≠ c (a coaxial partner's inflow, say) reads it from these arrays instead
+/// of from x, ẋ. The reduced (harmonic) system passes the partner's revolution
+/// means here: the rows of rotor c are projected on harmonics of ψ_c, and for
+/// speeds with no common period a harmonic n ≥ 1 of ψ_c′ has no mean against
+/// them (see HarmonicSystem). Every other read — by blocks without periodic
+/// states (airframe, motors), and of a block's own rotor — uses x, ẋ.
+struct CrossRotorReads {
+  const double* xdot = nullptr;
+  const double* x = nullptr;
 };
 
 /// A point at which the system is evaluated.
 struct OperatingPoint {
   double t = 0.0;
   Eigen::VectorXd xdot, x, u, p;
-  /// Periodic aircraft (azimuth clocks): the Fourier harmonics of every blade
-  /// state along the periodic orbit through this point (HarmonicSystem layout,
+  /// Periodic aircraft (azimuth clocks): the Fourier harmonics of every periodic
+  /// (blade or rotor) state along the periodic orbit through this point (HarmonicSystem layout,
   /// `periodic_harmonics` = H of that layout); empty otherwise. A periodic trim
   /// fills it; linearization reads it.
   Eigen::VectorXd periodic;
@@ -133,6 +150,8 @@ class Aircraft {
   const std::vector<int>& clocks() const { return clocks_; }
   /// The clock a periodic state is periodic in, or -1.
   int clock_of(int i) const { return clock_of_[i]; }
+  /// The clock of block b's periodic states (one per block), or -1.
+  int block_clock(int b) const { return block_clock_[b]; }
   /// True when some state is an azimuth clock: trim, time marching and
   /// linearization then treat the system as periodic (SPEC §6).
   bool periodic() const { return !clocks_.empty(); }
@@ -160,25 +179,31 @@ class Aircraft {
 
   /// F(ẋ, x, u, p, t) into `residual` (size n). Does not allocate. Throws
   /// ModelError naming the block and row if a residual is not finite.
+  /// `cross`: see CrossRotorReads (nullptr: every read from x, ẋ).
   void Residual(const EvalContext& ctx, const double* xdot, const double* x, const double* u,
-                const double* p, double* residual, Workspace& ws) const;
+                const double* p, double* residual, Workspace& ws,
+                const CrossRotorReads* cross = nullptr) const;
   /// Convenience overload.
   Eigen::VectorXd Residual(const OperatingPoint& op, bool saturate = false) const;
 
   /// Exact (Jet) Jacobians block by block; finite differences for blocks
-  /// without a Jet implementation. Matrices are resized and overwritten.
+  /// without a Jet implementation. Matrices are resized and overwritten. With
+  /// `cross`, the derivatives with respect to the cross-rotor reads go to
+  /// `dxdot_cross`, `dx_cross` (not to `dxdot`, `dx`).
   void Jacobians(const EvalContext& ctx, const double* xdot, const double* x, const double* u,
-                 const double* p, SystemJacobians* jac, Workspace& ws) const;
+                 const double* p, SystemJacobians* jac, Workspace& ws,
+                 const CrossRotorReads* cross = nullptr) const;
   SystemJacobians Jacobians(const OperatingPoint& op, bool saturate = false) const;
 
   /// All derived outputs.
   void Outputs(const EvalContext& ctx, const double* xdot, const double* x, const double* u,
-               const double* p, double* y, Workspace& ws) const;
+               const double* p, double* y, Workspace& ws,
+               const CrossRotorReads* cross = nullptr) const;
   Eigen::VectorXd Outputs(const OperatingPoint& op) const;
   /// Jacobians of the outputs (rows = outputs).
   void OutputJacobians(const EvalContext& ctx, const double* xdot, const double* x,
                        const double* u, const double* p, SystemJacobians* jac,
-                       Workspace& ws) const;
+                       Workspace& ws, const CrossRotorReads* cross = nullptr) const;
 
   /// A context for this aircraft's environment at time t.
   EvalContext Context(double t, bool saturate = false) const {
@@ -197,12 +222,14 @@ class Aircraft {
   struct ResolvedRef {
     RefSource source;
     int index;
+    bool cross = false;  // a periodic state of another clock than the block's
   };
   void RequireFinalized(const char* what) const;
   void ValidatePeriodicStates();
   void Gather(int b, const double* xdot, const double* x, const double* u, const double* p,
-              double* z) const;
-  void Scatter(int b, const Eigen::MatrixXd& local, int row0, SystemJacobians* jac) const;
+              double* z, const CrossRotorReads* cross) const;
+  void Scatter(int b, const Eigen::MatrixXd& local, int row0, SystemJacobians* jac,
+               bool cross) const;
 
   std::vector<BlockPtr> blocks_;
   std::vector<InputSpec> inputs_;
@@ -213,7 +240,7 @@ class Aircraft {
   std::vector<ParamSpec> param_specs_;
   std::vector<OutputSpec> output_specs_;
   std::vector<int> state_offset_, param_offset_, output_offset_, state_block_;
-  std::vector<int> clocks_, clock_of_;
+  std::vector<int> clocks_, clock_of_, block_clock_;
   std::vector<std::vector<ResolvedRef>> resolved_;
   std::map<std::string, int> state_index_, input_index_, param_index_, output_index_;
 };

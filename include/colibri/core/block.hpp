@@ -63,15 +63,25 @@ struct StateSpec {
   /// marching and linearization keep it (Fig. 7). Clocks are differential and
   /// should set `absolute_tolerance_only`.
   bool azimuth_clock = false;
-  /// Name of the azimuth clock this state is periodic in (a blade state of that
-  /// clock's rotor); empty: not periodic. A periodic trim represents it by its
-  /// Fourier harmonics in that clock's azimuth (harmonic balance), and a periodic
-  /// linearization by harmonics or multiblade coordinates.
+  /// Name of the azimuth clock this state is periodic in; empty: not periodic.
+  /// Set it on every state of a rotor whose residual row is periodic in that
+  /// rotor's azimuth ψ: its blade states, and its *rotor states* — the rotor's
+  /// own inflow and its algebraic load states (thrust, torque, hub forces and
+  /// moments), whose rows sum the blades' loads at ψ. A periodic trim represents
+  /// such a state by its Fourier harmonics in the clock's azimuth (harmonic
+  /// balance), and a periodic linearization by harmonics (or, for blade states,
+  /// multiblade coordinates). States shared by rotors at different speeds (the
+  /// airframe, a motor, a mixer) leave it empty: they are averaged. All periodic
+  /// states of one block share one clock.
   std::string clock;
-  /// For blade states: the blade (0 … num_blades − 1, azimuth ψ + 2π·blade/num_blades)
-  /// and the number of blades. The states of one clock are declared blade by
-  /// blade, each blade's in the same order, so that the q-th state of every blade
-  /// is the same quantity (multiblade coordinates rely on it).
+  /// Which azimuth the state follows (only with `clock` set):
+  ///   - a blade state: the blade, 0 … num_blades − 1, whose azimuth is
+  ///     ψ + 2π·blade/num_blades. The states of one clock are declared blade by
+  ///     blade, each blade's in the same order, so that the q-th state of every
+  ///     blade is the same quantity (multiblade coordinates rely on it);
+  ///   - a rotor state: blade = −1 (num_blades unused). Its harmonics are in ψ
+  ///     itself, x(ψ) = X₀ + Σₙ (X_nc cos nψ + X_ns sin nψ); multiblade
+  ///     coordinates, the constant-coefficient special case, keep only X₀.
   int blade = -1;
   int num_blades = 0;
 };
