@@ -190,6 +190,11 @@ BladeElementRotor::BladeElementRotor(BladeElementRotorConfig config)
     spec.scale = scale;
     spec.residual_scale = scale;
     spec.description = d;
+    // Not periodic states (StateSpec::clock), though their rows are periodic
+    // in psi: every reader (the body's sums, the motor's torque, the outputs,
+    // scaled by Omega) is linear in them, so the averaged row gives the
+    // revolution mean exactly and their harmonics would be decoupled unknowns
+    // (on the TRV-80 they made the periodic trim 12 times slower).
     return DeclareState(spec);
   };
   // Inflow states (inflow.hpp): lambda_i (+ v0 in a coaxial pair) or the
@@ -198,7 +203,14 @@ BladeElementRotor::BladeElementRotor(BladeElementRotorConfig config)
   const std::vector<StateSpec> inflow_states = inflow::StateSpecs(n, c.inflow, tip);
   num_inflow_ = static_cast<int>(inflow_states.size());
   lambda_ = num_states();
-  for (const StateSpec& s : inflow_states) DeclareState(s);
+  // The inflow rows are driven by the blades' loads at psi: rotor states of
+  // the clock (StateSpec::blade = -1), expanded in harmonics of psi by the
+  // periodic trim and linearization, not averaged.
+  for (StateSpec s : inflow_states) {
+    s.clock = psi.name;
+    s.blade = -1;
+    DeclareState(s);
+  }
   thrust_ = alg("thrust", "N", force_ref, force_ref, "aerodynamic thrust along the shaft");
   torque_ = alg("torque", "N m", 0.1 * force_ref * c.radius, 0.1 * force_ref * c.radius,
                 "aerodynamic torque required, Q_A");

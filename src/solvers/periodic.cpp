@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "colibri/core/errors.hpp"
@@ -33,76 +34,105 @@ HarmonicSystem::HarmonicSystem(const Aircraft& ac, const PeriodicOptions& opt)
                       ") so that the harmonics are resolved, and be at most 1440");
   const int n = ac.num_states();
   full_to_reduced_.assign(n, -1);
-  // Non-periodic states keep their order; the blade coordinates follow, clock by clock.
+  mean_coordinate_.assign(n, -1);
+  // Non-periodic states keep their order; the periodic coordinates follow, clock by clock.
   for (int i = 0; i < n; ++i) {
     if (ac.clock_of(i) >= 0) continue;
     full_to_reduced_[i] = static_cast<int>(specs_.size());
     reduced_to_full_.push_back(i);
     specs_.push_back(ac.state(i));
-    blade_coord_.push_back(0);
-    clock_of_reduced_.push_back(-1);
+    coord_kind_.push_back(0);
   }
+  const bool harmonics = opt.coordinates == BladeCoordinates::kHarmonics;
   for (int ci : ac.clocks()) {
     Clock c;
     c.full = ci;
     c.reduced = full_to_reduced_[ci];
+    std::vector<int> blade_states;  // positions in c.periodic
     for (int i = 0; i < n; ++i)
       if (ac.clock_of(i) == ci) {
+        const StateSpec& s = ac.state(i);
+        if (s.blade >= 0) {
+          blade_states.push_back(static_cast<int>(c.periodic.size()));
+          c.num_blades = s.num_blades;
+        }
         c.periodic.push_back(i);
-        c.blade.push_back(ac.state(i).blade);
-        c.num_blades.push_back(ac.state(i).num_blades);
+        c.blade.push_back(s.blade);
       }
+    const int np = static_cast<int>(c.periodic.size());
+    c.offset.assign(np, 0);
     c.coef0 = num_states();
-    const int ci_index = static_cast<int>(clocks_.size());
-    auto add = [&](const StateSpec& base, const std::string& name, bool constant) {
-      StateSpec s = base;
+    // Coordinate `name` of periodic state `full`: the constant one keeps the
+    // state's initial value and limits; the others start at zero, unbounded.
+    auto add = [&](int full, const std::string& name, bool constant) {
+      StateSpec s = ac.state(full);
+      const bool rotor_state = s.blade < 0;
       s.name = name;
       s.clock.clear();
       s.blade = -1;
       s.num_blades = 0;
-      if (!constant) s.initial = 0.0;
+      if (!constant) {
+        s.initial = 0.0;
+        s.lower = -std::numeric_limits<double>::infinity();
+        s.upper = std::numeric_limits<double>::infinity();
+      } else if (rotor_state) {
+        mean_coordinate_[full] = num_states();
+      }
       specs_.push_back(s);
       reduced_to_full_.push_back(-1);
-      blade_coord_.push_back(1);
-      clock_of_reduced_.push_back(ci_index);
+      coord_kind_.push_back(rotor_state ? 2 : 1);
     };
-    if (opt.coordinates == BladeCoordinates::kHarmonics) {
-      for (int i : c.periodic) {
-        const StateSpec& s = ac.state(i);
-        add(s, s.name + ".h0", true);
-        for (int k = 1; k <= h; ++k) {
-          add(s, s.name + ".c" + std::to_string(k), false);
-          add(s, s.name + ".s" + std::to_string(k), false);
+    if (harmonics) {
+      for (int k = 0; k < np; ++k) {
+        const int i = c.periodic[k];
+        c.offset[k] = num_states() - c.coef0;
+        add(i, ac.state(i).name + ".h0", true);
+        for (int m = 1; m <= h; ++m) {
+          add(i, ac.state(i).name + ".c" + std::to_string(m), false);
+          add(i, ac.state(i).name + ".s" + std::to_string(m), false);
         }
       }
-    } else {
-      const int np = static_cast<int>(c.periodic.size());
-      const int nb = np ? c.num_blades[0] : 0;
+    } else if (!blade_states.empty()) {
+      const int nbs = static_cast<int>(blade_states.size());
+      const int nb = c.num_blades;
       const std::string& clock_name = ac.state(ci).name;
       if (nb < 3)
         throw ConfigError("multiblade coordinates need at least three blades, but the rotor of clock '" +
                           clock_name + "' has " + std::to_string(nb) +
                           " (a two-bladed rotor keeps 2/rev-periodic coefficients in multiblade "
                           "coordinates: use the harmonic decomposition)");
-      if (np % nb != 0) throw ConfigError("clock '" + clock_name + "': blade states are not the same for every blade");
-      c.nq = np / nb;
-      for (int k = 0; k < np; ++k)
-        if (c.num_blades[k] != nb || c.blade[k] != k / c.nq)
+      if (nbs % nb != 0) throw ConfigError("clock '" + clock_name + "': blade states are not the same for every blade");
+      c.nq = nbs / nb;
+      for (int j = 0; j < nbs; ++j) {
+        const int k = blade_states[j];
+        if (ac.state(c.periodic[k]).num_blades != nb || c.blade[k] != j / c.nq)
           throw ConfigError("clock '" + clock_name +
                             "': multiblade coordinates need the blade states declared blade by "
                             "blade, in the same order for every blade");
+        c.offset[k] = (j % c.nq) * nb;
+      }
       for (int q = 0; q < c.nq; ++q) {
-        const StateSpec& s = ac.state(c.periodic[q]);
-        const std::string base = QuantityName(s.name);
-        add(s, base + ".0", true);
-        for (int k = 1; k <= (nb - 1) / 2; ++k) {
-          add(s, base + "." + std::to_string(k) + "c", false);
-          add(s, base + "." + std::to_string(k) + "s", false);
+        const int i = c.periodic[blade_states[q]];
+        const std::string base = QuantityName(ac.state(i).name);
+        add(i, base + ".0", true);
+        for (int m = 1; m <= (nb - 1) / 2; ++m) {
+          add(i, base + "." + std::to_string(m) + "c", false);
+          add(i, base + "." + std::to_string(m) + "s", false);
         }
-        if (nb % 2 == 0) add(s, base + ".d", false);
+        if (nb % 2 == 0) add(i, base + ".d", false);
       }
     }
+    if (!harmonics)  // rotor states: their means only
+      for (int k = 0; k < np; ++k)
+        if (c.blade[k] < 0) {
+          c.offset[k] = num_states() - c.coef0;
+          add(c.periodic[k], ac.state(c.periodic[k]).name + ".h0", true);
+        }
     c.ncoef = num_states() - c.coef0;
+    // Mean of B over a revolution: the constant coordinate of each state (for
+    // a blade state in multiblade coordinates, the collective one).
+    c.mean = Eigen::MatrixXd::Zero(np, c.ncoef);
+    for (int k = 0; k < np; ++k) c.mean(k, c.offset[k]) = 1.0;
     clocks_.push_back(std::move(c));
   }
 }
@@ -110,7 +140,8 @@ HarmonicSystem::HarmonicSystem(const Aircraft& ac, const PeriodicOptions& opt)
 int HarmonicSystem::FindState(const std::string& name) const {
   for (int i = 0; i < num_states(); ++i)
     if (specs_[i].name == name) return i;
-  return -1;
+  const int full = ac_->FindState(name);
+  return full >= 0 ? mean_coordinate_[full] : -1;
 }
 
 int HarmonicSystem::StateIndex(const std::string& name) const {
@@ -130,6 +161,8 @@ HarmonicWorkspace HarmonicSystem::MakeWorkspace() const {
   w.xdot.resize(ac_->num_states());
   w.f.resize(ac_->num_states());
   w.y.resize(ac_->num_outputs());
+  w.x_mean.resize(ac_->num_states());
+  w.xdot_mean.resize(ac_->num_states());
   return w;
 }
 
@@ -141,40 +174,26 @@ void HarmonicSystem::Basis(const Clock& c, double psi, Eigen::MatrixXd* b, Eigen
   ddb->setZero(np, c.ncoef);
   a->setZero(c.ncoef, np);
   da->setZero(c.ncoef, np);
-  if (opt_.coordinates == BladeCoordinates::kHarmonics) {
-    const int w = 2 * opt_.harmonics + 1;
-    for (int k = 0; k < np; ++k) {
-      const double pk = psi + kTwoPi * c.blade[k] / c.num_blades[k];
-      const int o = k * w;
-      (*b)(k, o) = 1.0;
-      (*a)(o, k) = 1.0;
-      for (int m = 1; m <= opt_.harmonics; ++m) {
-        const double cm = std::cos(m * pk), sm = std::sin(m * pk);
-        const int ic = o + 2 * m - 1, is = o + 2 * m;
-        (*b)(k, ic) = cm;
-        (*b)(k, is) = sm;
-        (*db)(k, ic) = -m * sm;
-        (*db)(k, is) = m * cm;
-        (*ddb)(k, ic) = -m * m * cm;
-        (*ddb)(k, is) = -m * m * sm;
-        (*a)(ic, k) = 2.0 * cm;
-        (*a)(is, k) = 2.0 * sm;
-        (*da)(ic, k) = -2.0 * m * sm;
-        (*da)(is, k) = 2.0 * m * cm;
-      }
-    }
-    return;
-  }
-  // Multiblade coordinates: x_{k,q} = X_q0 + Σ (X_qnc cos nψ_k + X_qns sin nψ_k) + X_qd (−1)^k,
-  // inverse A = (1/N_b)[1; 2 cos nψ_k; 2 sin nψ_k; (−1)^k].
-  const int nb = c.num_blades[0];
+  const bool harmonics = opt_.coordinates == BladeCoordinates::kHarmonics;
+  // Harmonics: x_k = X₀ + Σ (X_nc cos nψ_k + X_ns sin nψ_k), projected with
+  // [1; 2 cos nψ_k; 2 sin nψ_k]. Multiblade coordinates (blade states only):
+  // x_{k,q} = X_q0 + Σ (X_qnc cos nψ_k + X_qns sin nψ_k) + X_qd (−1)^k, inverse
+  // A = (1/N_b)[1; 2 cos nψ_k; 2 sin nψ_k; (−1)^k]. ψ_k = ψ + 2πk/N_b for a
+  // blade state, ψ for a rotor state.
+  const int nb = c.num_blades;
   for (int k = 0; k < np; ++k) {
-    const int blade = k / c.nq, q = k % c.nq;
-    const double pk = psi + kTwoPi * blade / nb;
-    const int o = q * nb;
+    const int o = c.offset[k];
+    const bool blade = c.blade[k] >= 0;
+    const double pk = blade ? psi + kTwoPi * c.blade[k] / nb : psi;
     (*b)(k, o) = 1.0;
-    (*a)(o, k) = 1.0 / nb;
-    for (int m = 1; m <= (nb - 1) / 2; ++m) {
+    if (!harmonics && !blade) {  // a rotor state's mean
+      (*a)(o, k) = 1.0;
+      continue;
+    }
+    const int nh = harmonics ? opt_.harmonics : (nb - 1) / 2;
+    const double g = harmonics ? 1.0 : 1.0 / nb;  // projection weight
+    (*a)(o, k) = g;
+    for (int m = 1; m <= nh; ++m) {
       const double cm = std::cos(m * pk), sm = std::sin(m * pk);
       const int ic = o + 2 * m - 1, is = o + 2 * m;
       (*b)(k, ic) = cm;
@@ -183,13 +202,13 @@ void HarmonicSystem::Basis(const Clock& c, double psi, Eigen::MatrixXd* b, Eigen
       (*db)(k, is) = m * cm;
       (*ddb)(k, ic) = -m * m * cm;
       (*ddb)(k, is) = -m * m * sm;
-      (*a)(ic, k) = 2.0 * cm / nb;
-      (*a)(is, k) = 2.0 * sm / nb;
-      (*da)(ic, k) = -2.0 * m * sm / nb;
-      (*da)(is, k) = 2.0 * m * cm / nb;
+      (*a)(ic, k) = 2.0 * g * cm;
+      (*a)(is, k) = 2.0 * g * sm;
+      (*da)(ic, k) = -2.0 * g * m * sm;
+      (*da)(is, k) = 2.0 * g * m * cm;
     }
-    if (nb % 2 == 0) {
-      const double sgn = blade % 2 == 0 ? 1.0 : -1.0;
+    if (!harmonics && nb % 2 == 0) {
+      const double sgn = c.blade[k] % 2 == 0 ? 1.0 : -1.0;
       (*b)(k, o + nb - 1) = sgn;
       (*a)(o + nb - 1, k) = sgn / nb;
     }
@@ -267,6 +286,26 @@ void HarmonicSystem::FillSample(const double* ydot, const double* y, const Eigen
   }
 }
 
+void HarmonicSystem::FillMeans(const double* ydot, const double* y, Eigen::VectorXd* xdot,
+                               Eigen::VectorXd* x) const {
+  const int n = ac_->num_states();
+  for (int i = 0; i < n; ++i) {
+    const int r = full_to_reduced_[i];
+    (*x)[i] = r >= 0 ? y[r] : 0.0;
+    (*xdot)[i] = r >= 0 ? ydot[r] : 0.0;
+  }
+  // The mean of ẋ_p = B Ẋ + ψ̇ B′ X over a revolution is mean(B) Ẋ: B′ has none.
+  for (const Clock& c : clocks_) {
+    if (c.periodic.empty()) continue;
+    const Eigen::Map<const Eigen::VectorXd> xc(y + c.coef0, c.ncoef), xcd(ydot + c.coef0, c.ncoef);
+    const Eigen::VectorXd v = c.mean * xc, vd = c.mean * xcd;
+    for (size_t k = 0; k < c.periodic.size(); ++k) {
+      (*x)[c.periodic[k]] = v[static_cast<long>(k)];
+      (*xdot)[c.periodic[k]] = vd[static_cast<long>(k)];
+    }
+  }
+}
+
 template <bool kOutputs>
 void HarmonicSystem::Accumulate(const EvalContext& ctx, const double* ydot, const double* y,
                                 const double* u, const double* p, double* r,
@@ -291,6 +330,11 @@ void HarmonicSystem::Accumulate(const EvalContext& ctx, const double* ydot, cons
   std::vector<Eigen::MatrixXd> b(nc), db(nc), ddb(nc), a(nc), da(nc);
   Eigen::MatrixXd gy, gyd;
   Eigen::VectorXd fv;
+  // Cross-rotor reads see the partners' revolution means (periodic.hpp).
+  ws.x_mean.resize(ac_->num_states());
+  ws.xdot_mean.resize(ac_->num_states());
+  FillMeans(ydot, y, &ws.xdot_mean, &ws.x_mean);
+  const CrossRotorReads cross{ws.xdot_mean.data(), ws.x_mean.data()};
   for (size_t j = 0; j < w.size(); ++j) {
     for (int c = 0; c < nc; ++c) {
       psi[c] = y[clocks_[c].reduced] + phase(c, static_cast<long>(j));
@@ -299,14 +343,14 @@ void HarmonicSystem::Accumulate(const EvalContext& ctx, const double* ydot, cons
     FillSample(ydot, y, psi, &ws.xdot, &ws.x);
     // Values of the full rows at this sample.
     if (kOutputs) {
-      ac_->Outputs(ctx, ws.xdot.data(), ws.x.data(), u, p, ws.y.data(), ws.ws);
+      ac_->Outputs(ctx, ws.xdot.data(), ws.x.data(), u, p, ws.y.data(), ws.ws, &cross);
       fv = ws.y;
     } else {
-      ac_->Residual(ctx, ws.xdot.data(), ws.x.data(), u, p, ws.f.data(), ws.ws);
+      ac_->Residual(ctx, ws.xdot.data(), ws.x.data(), u, p, ws.f.data(), ws.ws, &cross);
       fv = ws.f;
     }
     const double wj = w[j];
-    // Row projection: non-periodic rows average, blade rows project.
+    // Row projection: non-periodic rows average, periodic rows project.
     auto project_add = [&](const Eigen::MatrixXd& src, Eigen::MatrixXd& dst) {
       if (kOutputs) {
         dst.noalias() += wj * src;
@@ -329,9 +373,9 @@ void HarmonicSystem::Accumulate(const EvalContext& ctx, const double* ydot, cons
     }
     if (!jac) continue;
     if (kOutputs)
-      ac_->OutputJacobians(ctx, ws.xdot.data(), ws.x.data(), u, p, &ws.jac, ws.ws);
+      ac_->OutputJacobians(ctx, ws.xdot.data(), ws.x.data(), u, p, &ws.jac, ws.ws, &cross);
     else
-      ac_->Jacobians(ctx, ws.xdot.data(), ws.x.data(), u, p, &ws.jac, ws.ws);
+      ac_->Jacobians(ctx, ws.xdot.data(), ws.x.data(), u, p, &ws.jac, ws.ws, &cross);
     const SystemJacobians& J = ws.jac;
     // Columns: ∂F_j/∂Y (gy) and ∂F_j/∂Ẏ (gyd), rows = full rows.
     gy.setZero(nfull_rows, nr);
@@ -354,6 +398,12 @@ void HarmonicSystem::Accumulate(const EvalContext& ctx, const double* ydot, cons
       gyd.col(ck.reduced) += jxd * (db[c] * xc);
       gy.middleCols(ck.coef0, ck.ncoef) = jx * b[c] + om * (jxd * db[c]);
       gyd.middleCols(ck.coef0, ck.ncoef) = jxd * b[c];
+    }
+    for (int c = 0; c < nc; ++c) {  // cross-rotor reads: through the means
+      const Clock& ck = clocks_[c];
+      if (ck.periodic.empty()) continue;
+      gy.middleCols(ck.coef0, ck.ncoef) += J.dx_cross(Eigen::all, ck.periodic) * ck.mean;
+      gyd.middleCols(ck.coef0, ck.ncoef) += J.dxdot_cross(Eigen::all, ck.periodic) * ck.mean;
     }
     if (window)  // sample azimuths move with the clock rates
       for (int m = 0; m < nc; ++m)
@@ -468,7 +518,7 @@ OperatingPoint HarmonicSystem::Reduce(const OperatingPoint& full) const {
     if (opt_.coordinates == BladeCoordinates::kHarmonics) {
       const int w = 2 * opt_.harmonics + 1;
       for (int k = 0; k < np; ++k) {
-        double* dst = r.x.data() + c.coef0 + k * w;
+        double* dst = r.x.data() + c.coef0 + c.offset[k];
         if (!have) {
           dst[0] = full.x[c.periodic[k]];
           continue;
@@ -477,7 +527,8 @@ OperatingPoint HarmonicSystem::Reduce(const OperatingPoint& full) const {
       }
       continue;
     }
-    // Multiblade coordinates of the orbit, averaged over a revolution.
+    // Multiblade coordinates of the orbit (and rotor states' means),
+    // averaged over a revolution.
     Eigen::MatrixXd b, db, ddb, a, da;
     const int m = opt_.azimuth_points;
     Eigen::VectorXd acc = Eigen::VectorXd::Zero(c.ncoef);
@@ -490,7 +541,7 @@ OperatingPoint HarmonicSystem::Reduce(const OperatingPoint& full) const {
           xp[k] = full.x[c.periodic[k]];
           continue;
         }
-        const double pk = psi + kTwoPi * c.blade[k] / c.num_blades[k];
+        const double pk = c.blade[k] >= 0 ? psi + kTwoPi * c.blade[k] / c.num_blades : psi;
         double v = coef(ci, k, 0);
         for (int q = 1; q <= h_in; ++q)
           v += coef(ci, k, 2 * q - 1) * std::cos(q * pk) + coef(ci, k, 2 * q) * std::sin(q * pk);

@@ -13,11 +13,21 @@
 // for a two-bladed rotor). A summing block S − Σ_i L_i = 0 plays the airframe.
 // With β_k = Re(Z e^{iψ_k}): Z = F / (Ω² (ν² − 1 + 2iζν)), so
 //     β1c = Re Z, β1s = −Im Z, mean L = N_b |Z|²/2.
+// Optionally (`filter` σ > 0) the toy also owns two *rotor states* (periodic
+// in ψ, StateSpec::blade = −1), an "inflow" w lagging the blades' loads and a
+// load P that multiplies it with the 2/rev of the azimuth:
+//     ẇ + σ w − Σ_k β_k² = 0,    P − w cos 2ψ = 0,
+// and, with a `partner`, Q − w_partner cos 2ψ = 0 (a cross-rotor read). For
+// N_b = 2, Σ β_k² = |Z|² + Re(Z² e^{2iψ}) (ψ_1 = ψ + π), so with ẇ = Ω ∂w/∂ψ
+//     w = |Z|²/σ + Re(C e^{2iψ}),  C = Z²/(σ + 2iΩ),   mean P = Re(C)/2:
+// a mean made of the 2/rev of w and of the azimuth, which plain averaging of
+// w (w = |Z|²/σ) drops.
 
 #include "colibri/solvers/periodic.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <complex>
 #include <memory>
 #include <string>
@@ -40,7 +50,18 @@ struct ToyConfig {
   double nu = 1.15, zeta = 0.2;
   double force = 5e3;    // rad/s²
   double psi0 = 0.0;
+  double filter = 0.0;   // σ [1/s]: > 0 adds the rotor states w, P
+  bool filter_periodic = true;  // false: w, P declared without a clock (plain averages)
+  std::string partner;   // a toy whose w this one reads (adds Q)
 };
+
+ToyConfig Toy(const std::string& name, int blades, double omega) {
+  ToyConfig c;
+  c.name = name;
+  c.blades = blades;
+  c.omega = omega;
+  return c;
+}
 
 StateSpec Spec(const std::string& name, const std::string& unit,
                StateKind kind = StateKind::kDifferential) {
@@ -79,6 +100,23 @@ class ToyRotor final : public Block {
     l.scale = 0.01;
     l.residual_scale = 0.01;
     DeclareState(l);
+    if (c.filter > 0.0) {
+      StateSpec w = Spec(name() + ".w", "rad^2");
+      StateSpec pp = Spec(name() + ".P", "rad^2", StateKind::kAlgebraic);
+      StateSpec q = Spec(name() + ".Q", "rad^2", StateKind::kAlgebraic);
+      for (StateSpec* r : {&w, &pp, &q}) {
+        if (c.filter_periodic) r->clock = name() + ".psi";  // blade −1: a rotor state
+        r->scale = 0.01;
+        r->residual_scale = 0.01;
+      }
+      w.residual_scale = 1.0;  // the row's forcing Σ β_k² ~ |Z|² ~ 1
+      DeclareState(w);
+      DeclareState(pp);
+      if (!c.partner.empty()) {
+        DeclareState(q);
+        DeclareRef(c.partner + ".w");
+      }
+    }
     ParamSpec om;
     om.name = name() + ".omega";
     om.unit = "rad/s";
@@ -103,6 +141,12 @@ class ToyRotor final : public Block {
     }
     const int l = 1 + 2 * c_.blades;
     r[l] = in.x(l) - sum;
+    if (c_.filter > 0.0) {
+      const T c2 = cos(2.0 * in.x(0));
+      r[l + 1] = in.xdot(l + 1) + c_.filter * in.x(l + 1) - sum;
+      r[l + 2] = in.x(l + 2) - in.x(l + 1) * c2;
+      if (!c_.partner.empty()) r[l + 3] = in.x(l + 3) - in.ref(0) * c2;
+    }
   }
   template <typename T>
   void Outputs(const EvalContext&, const LocalView<T>&, T*) const {}
@@ -112,6 +156,10 @@ class ToyRotor final : public Block {
     return c_.force / (om * om * std::complex<double>(c_.nu * c_.nu - 1.0, 2.0 * c_.zeta * c_.nu));
   }
   double MeanLoad(double om) const { return c_.blades * std::norm(Z(om)) / 2.0; }
+  // w's 2/rev coefficient C and mean P = Re(C)/2 (N_b = 2, closed form above).
+  std::complex<double> C(double om) const {
+    return Z(om) * Z(om) / std::complex<double>(c_.filter, 2.0 * om);
+  }
   const ToyConfig& config() const { return c_; }
 
   COLIBRI_AUTODIFF_BLOCK()
@@ -180,8 +228,8 @@ double Harmonic(const Aircraft& ac, const TrimResult& r, const std::string& name
 // Two rotors at incommensurate speeds (137.3/100 is not a ratio of small
 // integers), a two-bladed and a three-bladed one.
 std::vector<ToyConfig> Dissimilar() {
-  ToyConfig a{"toy1", 2, 100.0};
-  ToyConfig b{"toy2", 3, 137.3};
+  ToyConfig a = Toy("toy1", 2, 100.0);
+  ToyConfig b = Toy("toy2", 3, 137.3);
   b.nu = 1.3;
   b.psi0 = 0.4;
   return {a, b};
@@ -343,7 +391,7 @@ TEST(PeriodicLinearization, HarmonicDecompositionShiftsEachBladeModeByMultiplesO
   // motion appears shifted, λ + i n Ω for n = −H … H: the decomposition of an
   // LTI system is exact and block diagonal, so each eigenvalue is found to
   // round-off (1e-8 of |λ|).
-  ToyConfig c{"toy", 1, 100.0};
+  ToyConfig c = Toy("toy", 1, 100.0);
   Toys t = MakeToys({c});
   const TrimResult r = Trim(*t.ac, StandSpec());
   ASSERT_TRUE(r.converged) << r.message;
@@ -376,7 +424,7 @@ TEST(PeriodicLinearization, MultibladeCoordinatesAreTheSpecialCaseForThreeBlades
   // collective mode at λ and the cyclic pair at λ ± iΩ (the fixed-frame view
   // of the same blade mode), a subset of the harmonic decomposition's
   // eigenvalues λ + inΩ; exact to round-off here (LTI blades, 1e-8 |λ|).
-  ToyConfig c{"toy", 3, 100.0};
+  ToyConfig c = Toy("toy", 3, 100.0);
   Toys t = MakeToys({c});
   const TrimResult r = Trim(*t.ac, StandSpec());
   ASSERT_TRUE(r.converged) << r.message;
@@ -394,7 +442,7 @@ TEST(PeriodicLinearization, MultibladeCoordinatesAreTheSpecialCaseForThreeBlades
       EXPECT_LT(best, 1e-8 * std::abs(lam)) << "n = " << n;
     }
   // Two blades have no cyclic multiblade coordinates: a clear error.
-  Toys two = MakeToys({ToyConfig{"toy", 2, 100.0}});
+  Toys two = MakeToys({Toy("toy", 2, 100.0)});
   COLIBRI_EXPECT_THROW_WITH(Linearize(*two.ac, Trim(*two.ac, StandSpec()).op, lo), ConfigError,
                             "at least three blades");
 }
@@ -427,6 +475,157 @@ TEST(PeriodicSimulation, MarchingFromThePeriodicTrimStaysOnTheOrbit) {
   // The step never exceeded the azimuth increment of the fastest rotor
   // (10 deg at 137.3 rad/s = 1.27 ms): at least 0.2 s / 1.27 ms = 157 steps.
   EXPECT_GE(th.stats.steps, 157);
+}
+
+// ---------------------------------------------------------------------------
+// Rotor states (StateSpec::blade = −1): inflow-like states and loads whose rows
+// are periodic in their rotor's azimuth.
+// ---------------------------------------------------------------------------
+
+TEST(PeriodicRotorStates, HarmonicBalanceKeepsTheMeanOfTwoPerRevProducts) {
+  ToyConfig c = Toy("toy", 2, 100.0);
+  c.filter = 50.0;
+  Toys t = MakeToys({c});
+  const Aircraft& ac = *t.ac;
+  const TrimResult r = Trim(ac, StandSpec());
+  ASSERT_TRUE(r.converged) << r.message;
+  const ToyRotor& toy = *t.rotors[0];
+  const double z2 = std::norm(toy.Z(100.0));
+  const std::complex<double> cc = toy.C(100.0);
+  // w = |Z|²/σ + Re(C e^{2iψ}) (closed form in the file comment): harmonic
+  // balance of a linear row forced by 0 and 2/rev content is exact, so only
+  // the trim tolerance (1e-10 on rows scaled by 1, i.e. 1e-10 in w·σ) and
+  // round-off remain; 1e-9 of |C| ≈ 4e-3 (observed below 1e-12).
+  EXPECT_NEAR(Harmonic(ac, r, "toy.w.h0"), z2 / 50.0, 1e-9 * std::abs(cc));
+  EXPECT_NEAR(Harmonic(ac, r, "toy.w.c2"), cc.real(), 1e-9 * std::abs(cc));
+  EXPECT_NEAR(Harmonic(ac, r, "toy.w.s2"), -cc.imag(), 1e-9 * std::abs(cc));
+  EXPECT_NEAR(Harmonic(ac, r, "toy.w.c1"), 0.0, 1e-9 * std::abs(cc));
+  // mean P = Re(C)/2: the product of w's 2/rev with cos 2ψ, sampled at
+  // M = 24 > 4 + 2 points, is averaged exactly; same tolerance.
+  EXPECT_NEAR(Harmonic(ac, r, "toy.P.h0"), 0.5 * cc.real(), 1e-9 * std::abs(cc));
+  // The result point holds the orbit at ψ0 = 0 (not the mean): w(0) = |Z|²/σ + Re C.
+  EXPECT_NEAR(State(ac, r.op, "toy.w"), z2 / 50.0 + cc.real(), 1e-9 * std::abs(cc));
+  // The plain name of a rotor state names its revolution mean (trim targets,
+  // linear-model outputs); a blade state has no such alias.
+  const HarmonicSystem hs(ac, PeriodicOptions{});
+  EXPECT_EQ(hs.FindState("toy.w"), hs.FindState("toy.w.h0"));
+  EXPECT_GE(hs.FindState("toy.w"), 0);
+  COLIBRI_EXPECT_THROW_WITH(hs.StateIndex("toy.beta_1"), ConfigError, "toy.beta_1.h0");
+
+  // Contrast: the same toy with w, P declared without a clock (plain averages,
+  // the treatment the rotor's inflow and loads had before) has w = |Z|²/σ and
+  // mean P = w̄ · mean(cos 2ψ) = 0: it drops exactly the coupling above.
+  c.filter_periodic = false;
+  Toys avg = MakeToys({c});
+  const TrimResult ra = Trim(*avg.ac, StandSpec());
+  ASSERT_TRUE(ra.converged) << ra.message;
+  EXPECT_LT(std::abs(State(*avg.ac, ra.op, "toy.P")), 1e-6 * std::abs(cc));
+}
+
+TEST(PeriodicRotorStates, HarmonicDecompositionShiftsTheRotorStateModeByMultiplesOfOmega) {
+  // ẇ + σ w = Σ β_k² is LTI in w with eigenvalue −σ; in harmonics of ψ its
+  // coordinates W₀, W_nc, W_ns have −σ + i n Ω, n = −H … H (the blades drive
+  // w but not the reverse: the spectrum is the blades' λ + inΩ and these).
+  // Exact to round-off (1e-8 of σ). Averaged, w would have −σ only.
+  ToyConfig c = Toy("toy", 1, 100.0);
+  c.filter = 50.0;
+  Toys t = MakeToys({c});
+  const TrimResult r = Trim(*t.ac, StandSpec());
+  ASSERT_TRUE(r.converged) << r.message;
+  LinearizeOptions lo;
+  lo.periodic.harmonics = 2;
+  lo.periodic.azimuth_points = 12;
+  const LinearModel lm = Linearize(*t.ac, r.op, lo);
+  // ψ, 2 × 5 blade harmonics and the 5 differential harmonics of w (those of
+  // the algebraic P are eliminated).
+  ASSERT_EQ(lm.A.rows(), 16);
+  for (int n = -2; n <= 2; ++n) {
+    const std::complex<double> want(-50.0, n * 100.0);
+    double best = 1e300;
+    for (const auto& m : lm.modes) best = std::min(best, std::abs(m.eigenvalue - want));
+    EXPECT_LT(best, 1e-8 * 50.0) << "n = " << n;
+  }
+  // Multiblade coordinates keep a rotor state's mean only (the
+  // constant-coefficient model): three blades, ψ + 2 × 3 blade coordinates + W₀.
+  ToyConfig c3 = Toy("toy", 3, 100.0);
+  c3.filter = 50.0;
+  Toys t3 = MakeToys({c3});
+  lo.periodic.coordinates = BladeCoordinates::kMultiblade;
+  const LinearModel mbc = Linearize(*t3.ac, Trim(*t3.ac, StandSpec()).op, lo);
+  EXPECT_EQ(mbc.A.rows(), 1 + 2 * 3 + 1);
+  EXPECT_EQ(std::count(mbc.states.begin(), mbc.states.end(), "toy.w.h0"), 1);
+}
+
+TEST(PeriodicRotorStates, CrossRotorReadsSeeThePartnersMeanAtIncommensurateSpeeds) {
+  // toy2 (137.3 rad/s) reads toy1's w (100 rad/s): Q2 = w1 cos 2ψ2. Over time
+  // the 2/rev of w1 and of ψ2 drift apart (2·137.3 ≠ 2·100), so the mean of
+  // Q2 is w̄1 · mean(cos 2ψ2) = 0 whatever the phases. Sampling both rotors at
+  // the same fraction of their revolutions would instead give
+  // Re(C1 e^{2i(ψ1 − ψ2)})/2 ≈ 2e-3, which depends on the initial azimuths.
+  for (const double psi2 : {0.0, 0.7}) {
+    std::vector<ToyConfig> cs = Dissimilar();
+    cs[1].blades = 2;
+    cs[1].psi0 = psi2;
+    for (ToyConfig& c : cs) c.filter = 50.0;
+    cs[1].partner = "toy1";
+    Toys t = MakeToys(cs);
+    const TrimResult r = Trim(*t.ac, StandSpec());
+    ASSERT_TRUE(r.converged) << r.message;
+    const double c1 = std::abs(t.rotors[0]->C(100.0));
+    // Zero to the trim tolerance (1e-10 on a row scaled by 0.01): 1e-9 of |C1|.
+    EXPECT_NEAR(Harmonic(*t.ac, r, "toy2.Q.h0"), 0.0, 1e-9 * c1) << "psi2 = " << psi2;
+    // Its 2/rev coefficients are w̄1 (cos 2ψ2 = cos 2ψ2): Q2.c2 = |Z1|²/σ.
+    EXPECT_NEAR(Harmonic(*t.ac, r, "toy2.Q.c2"), std::norm(t.rotors[0]->Z(100.0)) / 50.0,
+                1e-9 * c1);
+  }
+  // The cross-rotor Jacobian (through the partner's means) is exact as well.
+  std::vector<ToyConfig> cs = Dissimilar();
+  for (ToyConfig& c : cs) c.filter = 50.0;
+  cs[1].partner = "toy1";
+  Toys t = MakeToys(cs);
+  for (const AveragingRule rule : {AveragingRule::kOwnRevolution, AveragingRule::kReportWindow}) {
+    PeriodicOptions o;
+    o.averaging = rule;
+    o.harmonics = 2;
+    o.azimuth_points = 12;
+    const HarmonicSystem hs(*t.ac, o);
+    OperatingPoint op = hs.Reduce(t.ac->DefaultOperatingPoint());
+    for (int i = 0; i < hs.num_states(); ++i) {
+      op.x[i] += 0.01 * std::sin(1.0 + i);
+      op.xdot[i] += 0.02 * std::cos(2.0 + i);
+    }
+    op.xdot[hs.StateIndex("toy1.psi")] = 100.0;
+    op.xdot[hs.StateIndex("toy2.psi")] = 137.3;
+    ExpectJacobianMatchesDifferences(hs, op);
+  }
+}
+
+TEST(PeriodicRotorStates, DeclarationsAreChecked) {
+  // A block's periodic states share one clock.
+  class TwoClocks final : public Block {
+   public:
+    TwoClocks() : Block("two") {
+      for (const char* n : {"two.psi_a", "two.psi_b"}) {
+        StateSpec p = Spec(n, "rad");
+        p.azimuth_clock = true;
+        DeclareState(p);
+      }
+      StateSpec a = Spec("two.a", "-"), b = Spec("two.b", "-");
+      a.clock = "two.psi_a";
+      b.clock = "two.psi_b";
+      DeclareState(a);
+      DeclareState(b);
+    }
+    std::string type_name() const override { return "TwoClocks"; }
+
+   protected:
+    void DoCalcResidual(const EvalContext&, const LocalView<double>& in, double* r) const override {
+      for (int i = 0; i < 4; ++i) r[i] = in.xdot(i);
+    }
+  };
+  Aircraft ac;
+  ac.Add(std::make_unique<TwoClocks>());
+  COLIBRI_EXPECT_THROW_WITH(ac.Finalize(), ConfigError, "share one clock");
 }
 
 TEST(PeriodicOptionsCheck, RejectsTooFewSamplesForTheHarmonics) {

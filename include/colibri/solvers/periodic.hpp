@@ -4,56 +4,42 @@
 /// report §3.2–3.3, eqs. (2)–(9), Figs. 6–7).
 ///
 /// An aircraft with azimuth clocks ψ_c (StateSpec::azimuth_clock; row
-/// ψ̇_c − Ω_c = 0) has blade states x_p that are periodic in their own rotor's
-/// azimuth (StateSpec::clock). Rotor speeds may differ, so there is no common
-/// period. `HarmonicSystem` sees the aircraft through a change of coordinates
-/// that removes the azimuth dependence:
+/// ψ̇_c − Ω_c = 0) has states x_p that are periodic in their own rotor's
+/// azimuth (StateSpec::clock): the rotor's *blade states* (StateSpec::blade
+/// ≥ 0) and its *rotor states* (blade = −1: its inflow and its algebraic hub
+/// loads, whose rows sum the blades' loads at ψ_c). Rotor speeds may differ,
+/// so there is no common period. `HarmonicSystem` sees the aircraft through a
+/// change of coordinates that removes the azimuth dependence:
 ///
-///     x_p(t) = B_c(ψ_c(t)) X_c(t)        (blade states of clock c)
+///     x_p(t) = B_c(ψ_c(t)) X_c(t)        (periodic states of clock c)
 ///     ẋ_p    = B_c Ẋ_c + ψ̇_c B_c′ X_c
 ///
-/// with X_c the rotor's blade coordinates: by default the Fourier harmonics of
-/// each blade state in that blade's own azimuth ψ_k = ψ_c + 2πk/N_b,
+/// with X_c the rotor's coordinates: by default the Fourier harmonics of each
+/// blade state in that blade's own azimuth ψ_k = ψ_c + 2πk/N_b and of each
+/// rotor state in ψ_c,
 ///     x(ψ_k) = X₀ + Σₙ (X_nc cos nψ_k + X_ns sin nψ_k),  n = 1 … H,
-/// or, for N_b ≥ 3, the multiblade coordinates (collective, cyclic pairs and,
-/// for even N_b, differential). All other states (body, inflow, motor speeds,
-/// the clocks themselves) keep their own coordinates. The reduced residual is
+/// or, for N_b ≥ 3, the multiblade coordinates of the blade states
+/// (collective, cyclic pairs and, for even N_b, differential) with the rotor
+/// states at their means X₀ (the constant-coefficient model). All other
+/// states (body, motor speeds, mixer, the clocks themselves), shared by rotors
+/// at different speeds, keep their own coordinates. The reduced residual is
 ///
 ///     R = Σ_j w_j P_j F(ẋ_j, x_j, u, p),
 ///
 /// the aircraft's residual evaluated at samples j of the rotors' azimuths and
-/// combined: rows of non-periodic states are averaged, rows of blade states
-/// are projected onto the blade coordinates (Galerkin: 2 cos nψ_k, 2 sin nψ_k
+/// combined: rows of non-periodic states are averaged, rows of periodic states
+/// are projected onto their coordinates (Galerkin: 2 cos nψ_k, 2 sin nψ_k
 /// for harmonics; B_c⁻¹ for multiblade coordinates). The rows stay in the
 /// same order as the reduced states.
 ///
-/// **Averaging rules** (SPEC §6.1). `kOwnRevolution` (default): sample j puts
-/// every rotor at the same fraction j/M of *its own* revolution,
-/// ψ_c,j = ψ_c + 2πj/M. Every load on the airframe is a sum of rotor
-/// contributions, each depending on its own rotor's azimuth, so the average
-/// over j is exactly the sum of each rotor's own-revolution average — for
-/// incommensurate speeds too — and the samples do not move when the trial
-/// speeds do (the residual is smooth in the unknowns). `kReportWindow`
-/// reproduces the report's Fig. 6: the window is one revolution of the
-/// slowest rotor, T = 2π/Ω_min, the step one M-th of a revolution of the
-/// fastest, Δt = 2π/(M Ω_max), and ψ_c,j = ψ_c + Ω_c jΔt for j = 0 … N−1,
-/// N = ⌈T/Δt⌉. A faster rotor then completes a non-integer number of
-/// revolutions in the window (an averaging error), and N jumps as the trial
-/// speeds change. Its Jacobian is exact for a fixed N.
+/// **Cross-rotor reads.** A rotor's rows may read a periodic state of another
+/// rotor (a coaxial partner's inflow v0). Projected on harmonic n of ψ_c, a
+/// harmonic m ≥ 1 of ψ_c′ ≠ ψ_c has no mean for speeds with no common period
+/// (e^{i(mΩ_c′ − nΩ_c)t} averages to zero), so those reads take the partner's
+/// revolution means (Aircraft's CrossRotorReads), whatever the sample: the
+/// same-fraction samples below would otherwise couple the two rotors' n-th
+/// harmonics as if they turned in step, at a phase set by the initial azimuths.
 ///
-/// **Trim** (report Fig. 6): for a trial point y the clock rates Ω_c are
-/// obtained from each clock's row (whatever sets Ω: a parameter, a mixer
-/// effector, a propulsion state), then the samples are evaluated; ψ rows are
-/// dropped and the phases ψ_c are given (the initial azimuths ψ₀). The blade
-/// harmonics are trim unknowns (harmonic balance).
-///
-/// **Linearization** (SPEC §6.3): the Jacobians of R with respect to Ẏ, Y, u
-/// about the periodic trim give a time-invariant model whose blade states are
-/// the harmonics (or multiblade coordinates): this keeps, for two-bladed rotors,
-/// the coupling between tip-path-plane tilt and body motion that averaging
-/// physical blade coordinates would drop, and needs no common period. The ψ
-/// rows stay, in deviation form δψ̇_c = δΩ_c (report eq. (9)).
-
 #include <string>
 #include <vector>
 
@@ -67,12 +53,12 @@ enum class AveragingRule {
 };
 
 enum class BladeCoordinates {
-  kHarmonics,   ///< Fourier harmonics of each blade state in its blade's azimuth
-  kMultiblade,  ///< multiblade coordinates (N_b ≥ 3; linearization only)
+  kHarmonics,   ///< Fourier harmonics of each periodic state (a blade state in its blade's azimuth)
+  kMultiblade,  ///< multiblade coordinates, rotor states at their means (N_b ≥ 3; linearization only)
 };
 
 struct PeriodicOptions {
-  int harmonics = 4;        ///< H: harmonics per blade state (0 … H)
+  int harmonics = 4;        ///< H: harmonics per periodic state (0 … H)
   int azimuth_points = 24;  ///< M: samples per revolution (of the fastest rotor for kReportWindow)
   AveragingRule averaging = AveragingRule::kOwnRevolution;
   BladeCoordinates coordinates = BladeCoordinates::kHarmonics;
@@ -82,6 +68,7 @@ struct PeriodicOptions {
 struct HarmonicWorkspace {
   Workspace ws;
   Eigen::VectorXd x, xdot, f, y;
+  Eigen::VectorXd x_mean, xdot_mean;  // revolution means, for the cross-rotor reads
   SystemJacobians jac, out_jac;
   Eigen::MatrixXd g;  // ∂F_j/∂(reduced) scratch
 };
@@ -99,12 +86,17 @@ class HarmonicSystem {
   int num_states() const { return static_cast<int>(specs_.size()); }
   const StateSpec& state(int i) const { return specs_[i]; }
   bool is_differential(int i) const { return specs_[i].kind == StateKind::kDifferential; }
+  /// By reduced name; the plain name of a rotor state (blade = −1), e.g.
+  /// "rotor1.thrust", finds its constant coordinate "rotor1.thrust.h0", its
+  /// revolution mean (trim targets and linear-model outputs name it so).
   int FindState(const std::string& name) const;
   int StateIndex(const std::string& name) const;
-  /// Reduced index of a non-periodic aircraft state (-1 for a blade state).
+  /// Reduced index of a non-periodic aircraft state (-1 for a periodic state).
   int ReducedIndex(int full_state) const { return full_to_reduced_[full_state]; }
-  /// True for the reduced states that are blade coordinates.
-  bool is_blade_coordinate(int i) const { return blade_coord_[i] != 0; }
+  /// True for the reduced states that are coordinates of blade states.
+  bool is_blade_coordinate(int i) const { return coord_kind_[i] == 1; }
+  /// True for the coordinates of any periodic state (blade or rotor state).
+  bool is_periodic_coordinate(int i) const { return coord_kind_[i] != 0; }
   int num_clocks() const { return static_cast<int>(clocks_.size()); }
   /// Reduced index of clock c's azimuth state.
   int clock_state(int c) const { return clocks_[c].reduced; }
@@ -146,11 +138,12 @@ class HarmonicSystem {
 
   // ----- conversions ------------------------------------------------------------
   /// A reduced point from an aircraft point: non-periodic states as they are;
-  /// blade coordinates from `full.periodic` when it holds harmonics of this
-  /// layout (resampled if H differs), else the constant part = the state's value.
+  /// periodic coordinates from `full.periodic` when it holds harmonics of this
+  /// layout (truncated or zero-padded if H differs), else the constant part =
+  /// the state's value.
   OperatingPoint Reduce(const OperatingPoint& full) const;
-  /// The aircraft point at the reduced point's own time (ψ_c = Y_ψc): blade
-  /// states synthesized from the coordinates, ẋ of blade states from
+  /// The aircraft point at the reduced point's own time (ψ_c = Y_ψc): periodic
+  /// states synthesized from the coordinates, ẋ of periodic states from
   /// B Ẋ + ψ̇ B′ X; `periodic` carries the harmonics (kHarmonics only).
   OperatingPoint Expand(const OperatingPoint& reduced) const;
 
@@ -165,10 +158,13 @@ class HarmonicSystem {
  private:
   struct Clock {
     int full = -1, reduced = -1;
-    std::vector<int> periodic;  // full indices of its blade states, declaration order
-    std::vector<int> blade, num_blades;
+    std::vector<int> periodic;  // full indices of its periodic states, declaration order
+    std::vector<int> blade;     // per periodic state: its blade, or -1 (a rotor state)
+    std::vector<int> offset;    // per periodic state: its first coordinate, from coef0
+    int num_blades = 0;         // of the blade states
     int coef0 = 0, ncoef = 0;   // reduced indices [coef0, coef0 + ncoef)
     int nq = 0;                 // quantities per blade (multiblade)
+    Eigen::MatrixXd mean;       // revolution mean of B_c (np × ncoef): x̄_p = mean X_c
   };
   // Basis of clock c at reference azimuth psi: B (np × ncoef), B′, B″ and the
   // row projection A (ncoef × np) with its derivative A′.
@@ -177,9 +173,12 @@ class HarmonicSystem {
   // Sample phases: psi_cj = Y_psi + phase(c, j); weights; d phase / d Ẏψ_m.
   void SamplePhases(const double* ydot, std::vector<double>* weights,
                     Eigen::MatrixXd* phase, std::vector<Eigen::MatrixXd>* dphase) const;
-  // Full ẋ, x at one sample (and the per-clock blade coordinates X_j, Ẋ_j).
+  // Full ẋ, x at one sample.
   void FillSample(const double* ydot, const double* y, const Eigen::VectorXd& psi,
                   Eigen::VectorXd* xdot, Eigen::VectorXd* x) const;
+  // Full ẋ, x with every periodic state at its revolution mean (cross-rotor reads).
+  void FillMeans(const double* ydot, const double* y, Eigen::VectorXd* xdot,
+                 Eigen::VectorXd* x) const;
   template <bool kOutputs>
   void Accumulate(const EvalContext& ctx, const double* ydot, const double* y, const double* u,
                   const double* p, double* r, SystemJacobians* jac,
@@ -188,11 +187,11 @@ class HarmonicSystem {
   const Aircraft* ac_;
   PeriodicOptions opt_;
   std::vector<StateSpec> specs_;
-  std::vector<int> full_to_reduced_;  // -1 for blade states
-  std::vector<int> reduced_to_full_;  // -1 for blade coordinates
-  std::vector<char> blade_coord_;
+  std::vector<int> full_to_reduced_;  // -1 for periodic states
+  std::vector<int> reduced_to_full_;  // -1 for periodic coordinates
+  std::vector<char> coord_kind_;      // 0 own coordinates, 1 blade coordinate, 2 rotor-state coordinate
+  std::vector<int> mean_coordinate_;  // per full state: its constant coordinate (rotor states), or -1
   std::vector<Clock> clocks_;
-  std::vector<int> clock_of_reduced_;  // clock owning a blade coordinate, or -1
 };
 
 /// The outputs at `op`, averaged over each rotor's own revolution along the
@@ -202,7 +201,7 @@ Eigen::VectorXd RevolutionAveragedOutputs(const Aircraft& aircraft, const Operat
                                           const PeriodicOptions& options = {});
 
 /// Names of the harmonic coefficients of `op.periodic` (HarmonicSystem layout
-/// with H = op.periodic_harmonics), e.g. "rotor1.beta_1.c1".
+/// with H = op.periodic_harmonics), e.g. "rotor1.beta_1.c1", "rotor1.v0.s2".
 std::vector<std::string> PeriodicCoefficientNames(const Aircraft& aircraft, int harmonics);
 
 }  // namespace colibri
