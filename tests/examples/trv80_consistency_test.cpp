@@ -11,9 +11,10 @@
 //     yaw-rate SAS settles on: the lower and upper rotors' torques respond
 //     differently to the step);
 //  b. lat, lon and ped doublets follow the linear model (exact
-//     discretization); the error has a part linear in the amplitude (an LTP
-//     effect of the Pitt-Peters inflow of two-bladed rotors, bounded as
-//     measured), and what remains falls fourfold when the amplitude is halved;
+//     discretization): the error falls about fourfold when the amplitude is
+//     halved (SPEC §11), and the part of it linear in the amplitude, left by
+//     truncating the rotor states' harmonics (blades and Pitt-Peters inflow)
+//     at H, falls as H rises;
 //  c. the rotor-speed response to a collective step has the time constant of
 //     the linear model's motor pole.
 
@@ -25,6 +26,7 @@
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,20 +49,26 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The trim and linear model at H harmonics per periodic state (the blade
+// states and each rotor's Pitt-Peters inflow, SPEC §6.3; default H = 4).
 struct Fixture {
   std::unique_ptr<colibri::Aircraft> ac = colibri::LoadAircraft(kUrdf);
+  int harmonics;
   colibri::TrimResult trim;
   std::vector<double> periods;  // 2π/Ω of the lower (motor1) and upper (motor2) rotors
-  colibri::LinearModel lm;      // SAS on, full model (blade harmonics)
-  Fixture() {
+  colibri::LinearModel lm;      // SAS on, full model (rotor harmonics)
+  explicit Fixture(int h = colibri::PeriodicOptions{}.harmonics) : harmonics(h) {
     colibri::TrimSpec spec;
     spec.tolerance = kTrimTolerance;
+    spec.periodic.harmonics = h;
     const auto t0 = std::chrono::steady_clock::now();
     trim = colibri::Trim(*ac, spec);
-    std::printf("[timing] hover trim %.2f s\n", Seconds(t0));
+    std::printf("[timing] hover trim (H = %d) %.2f s\n", h, Seconds(t0));
     for (const char* m : {"motor1.omega", "motor2.omega"})
       periods.push_back(2.0 * kPi / trim.op.x[ac->StateIndex(m)]);
-    lm = colibri::Linearize(*ac, trim.op);
+    colibri::LinearizeOptions lo;
+    lo.periodic.harmonics = h;
+    lm = colibri::Linearize(*ac, trim.op, lo);
   }
   int Row(const std::string& n) const {
     const auto it = std::find(lm.states.begin(), lm.states.end(), n);
@@ -72,10 +80,15 @@ struct Fixture {
   }
 };
 
-Fixture& Shared() {
-  static Fixture f;
-  return f;
+// One fixture per harmonic count, built on first use.
+const Fixture& At(int h) {
+  static std::map<int, std::unique_ptr<Fixture>> fixtures;
+  auto& f = fixtures[h];
+  if (!f) f = std::make_unique<Fixture>(h);
+  return *f;
 }
+
+const Fixture& Shared() { return At(colibri::PeriodicOptions{}.harmonics); }
 
 double MaxAbs(const Eigen::VectorXd& a) {
   double e = 0.0;
@@ -102,25 +115,27 @@ colibri::SimulationOptions DoubletOptions() {
 struct Discrete {
   Eigen::MatrixXd phi, gamma;
 };
-const Discrete& Discretized() {
-  static const Discrete d = [] {
-    const colibri::LinearModel& lm = Shared().lm;
-    const long n = lm.A.rows(), m = lm.B.cols();
-    Eigen::MatrixXd z = Eigen::MatrixXd::Zero(n + m, n + m);
-    z.topLeftCorner(n, n) = lm.A * kDt;
-    z.topRightCorner(n, m) = lm.B * kDt;
-    int s = 0;
-    for (double nrm = z.cwiseAbs().rowwise().sum().maxCoeff(); nrm > 0.5; nrm /= 2.0) ++s;
-    const Eigen::MatrixXd zs = z / std::pow(2.0, s);
-    Eigen::MatrixXd e = Eigen::MatrixXd::Identity(n + m, n + m), term = e;
-    for (int k = 1; k <= 20; ++k) {
-      term = term * zs / k;
-      e += term;
-    }
-    for (int k = 0; k < s; ++k) e = e * e;
-    return Discrete{e.topLeftCorner(n, n), e.topRightCorner(n, m)};
-  }();
-  return d;
+Discrete Discretize(const colibri::LinearModel& lm) {
+  const long n = lm.A.rows(), m = lm.B.cols();
+  Eigen::MatrixXd z = Eigen::MatrixXd::Zero(n + m, n + m);
+  z.topLeftCorner(n, n) = lm.A * kDt;
+  z.topRightCorner(n, m) = lm.B * kDt;
+  int s = 0;
+  for (double nrm = z.cwiseAbs().rowwise().sum().maxCoeff(); nrm > 0.5; nrm /= 2.0) ++s;
+  const Eigen::MatrixXd zs = z / std::pow(2.0, s);
+  Eigen::MatrixXd e = Eigen::MatrixXd::Identity(n + m, n + m), term = e;
+  for (int k = 1; k <= 20; ++k) {
+    term = term * zs / k;
+    e += term;
+  }
+  for (int k = 0; k < s; ++k) e = e * e;
+  return Discrete{e.topLeftCorner(n, n), e.topRightCorner(n, m)};
+}
+const Discrete& Discretized(const Fixture& f) {
+  static std::map<const Fixture*, Discrete> cache;
+  auto it = cache.find(&f);
+  if (it == cache.end()) it = cache.emplace(&f, Discretize(f.lm)).first;
+  return it->second;
 }
 
 // ---------------------------------------------------------------------------
@@ -275,7 +290,7 @@ TEST(Trv80Collective, RotorSpeedFollowsTheMotorPole) {
   const colibri::TimeHistory th = colibri::Simulate(ac, f.trim.op, {ColStep()}, so);
   const double t_sim = Seconds(t0);
   // The linear model's response at the same samples (exact discretization).
-  const Discrete& d = Discretized();
+  const Discrete& d = Discretized(f);
   const long ns = static_cast<long>(th.time.size());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(f.lm.A.rows());
   Eigen::MatrixXd lin(ns, 2);
@@ -340,16 +355,15 @@ const std::vector<std::string> kCompared = {"body.p", "body.q", "body.r", "body.
 // the start-up transient of the constant-state trim (the body states and
 // inflow states are held constant by the trim, while the two-bladed rotors'
 // 2/rev loads make them ripple; the means settle within a few revolutions).
-const Eigen::MatrixXd& BaseRun() {
-  static const Eigen::MatrixXd base = [] {
-    const Fixture& f = Shared();
-    const colibri::TimeHistory th = colibri::Simulate(*f.ac, f.trim.op, {}, DoubletOptions());
-    Eigen::MatrixXd b(static_cast<long>(th.time.size()), static_cast<long>(kCompared.size()));
-    for (size_t c = 0; c < kCompared.size(); ++c)
-      b.col(static_cast<long>(c)) = RevolutionMean(th.time, th.Series(kCompared[c]), f.periods);
-    return b;
-  }();
-  return base;
+const Eigen::MatrixXd& BaseRun(const Fixture& f) {
+  static std::map<const Fixture*, Eigen::MatrixXd> cache;
+  auto it = cache.find(&f);
+  if (it != cache.end()) return it->second;
+  const colibri::TimeHistory th = colibri::Simulate(*f.ac, f.trim.op, {}, DoubletOptions());
+  Eigen::MatrixXd b(static_cast<long>(th.time.size()), static_cast<long>(kCompared.size()));
+  for (size_t c = 0; c < kCompared.size(); ++c)
+    b.col(static_cast<long>(c)) = RevolutionMean(th.time, th.Series(kCompared[c]), f.periods);
+  return cache.emplace(&f, b).first->second;
 }
 
 struct DoubletResult {
@@ -361,8 +375,8 @@ struct DoubletResult {
   double wall = 0.0;
 };
 
-DoubletResult Doublet(const std::string& channel, const std::string& rate, double amp) {
-  const Fixture& f = Shared();
+DoubletResult Doublet(const Fixture& f, const std::string& channel, const std::string& rate,
+                      double amp) {
   colibri::InputSignal s;
   s.channel = channel;
   s.kind = colibri::InputSignal::Kind::kDoublet;
@@ -373,9 +387,9 @@ DoubletResult Doublet(const std::string& channel, const std::string& rate, doubl
   const colibri::TimeHistory th = colibri::Simulate(*f.ac, f.trim.op, {s}, DoubletOptions());
   DoubletResult r;
   r.wall = Seconds(t0);
-  const Eigen::MatrixXd& base = BaseRun();
+  const Eigen::MatrixXd& base = BaseRun(f);
   // The linear model's response at the same samples.
-  const Discrete& d = Discretized();
+  const Discrete& d = Discretized(f);
   const long n = f.lm.A.rows(), ns = static_cast<long>(th.time.size());
   Eigen::MatrixXd lin(ns, static_cast<long>(kCompared.size()));
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
@@ -409,60 +423,77 @@ struct DoubletCase {
   const char* channel;
   const char* rate;
   double amplitude;
-  double first_order_bound;  // of the first-order (LTP) part, relative to the peak
+  double inflow_share;  // least share of the H = 1 first-order part due to the 2/rev inflow (0: none)
 };
 
 class Trv80Doublet : public ::testing::TestWithParam<DoubletCase> {};
 
-TEST_P(Trv80Doublet, FollowsTheLinearModelToSecondOrder) {
+TEST_P(Trv80Doublet, ErrorFallsFourfoldWhenTheAmplitudeIsHalved) {
   const DoubletCase dc = GetParam();
-  ASSERT_TRUE(Shared().trim.converged) << Shared().trim.message;
+  const Fixture& f = Shared();
+  ASSERT_TRUE(f.trim.converged) << f.trim.message;
   const double a = dc.amplitude;
-  const DoubletResult d1 = Doublet(dc.channel, dc.rate, a);
-  const DoubletResult d2 = Doublet(dc.channel, dc.rate, 0.5 * a);
-  const DoubletResult d4 = Doublet(dc.channel, dc.rate, 0.25 * a);
-  // d(a) = c1 a + c2 a^2 + ...: the first-order part c1 a = 4 d(a/2) - d(a),
-  // the second-order part c2 a^2 / 2 = d(a) - 2 d(a/2).
+  const DoubletResult d1 = Doublet(f, dc.channel, dc.rate, a);
+  const DoubletResult d2 = Doublet(f, dc.channel, dc.rate, 0.5 * a);
+  // d(a) = c1 a + c2 a^2 + ...: the part linear in the amplitude (what the
+  // time-invariant model misses to first order) is c1 a = 4 d(a/2) - d(a).
   const double first = MaxAbs(4.0 * d2.diff - d1.diff);
-  const double second_a = MaxAbs(d1.diff - 2.0 * d2.diff);
-  const double second_h = MaxAbs(d2.diff - 2.0 * d4.diff);
-  std::printf("[doublet] %s: peak %.4e; error %.4e %.4e %.4e (a, a/2, a/4), ratios %.3f %.3f; "
-              "first-order part %.4e (%.2e of peak); second-order parts %.4e %.4e, ratio %.3f; "
-              "%.2f %.2f %.2f s wall\n",
-              dc.channel, d1.peak, d1.error, d2.error, d4.error, d1.error / d2.error,
-              d2.error / d4.error, first, first / d1.peak, second_a, second_h, second_a / second_h,
-              d1.wall, d2.wall, d4.wall);
+  std::printf("[doublet] %s (H = %d): peak %.4e; error %.4e %.4e (a, a/2), ratio %.3f; "
+              "first-order part %.4e (%.2e of peak); %.2f %.2f s wall\n",
+              dc.channel, f.harmonics, d1.peak, d1.error, d2.error, d1.error / d2.error, first,
+              first / d1.peak, d1.wall, d2.wall);
   // Sign conventions (README.md): + lat rolls right, + lon pitches nose up,
   // + ped yaws nose right.
   EXPECT_GT(d1.first_rate, 0.0);
-  // The raw error halves with the amplitude (ratios 2.00-2.05 measured): the
-  // time-invariant model misses a part of the response that is *linear* in
-  // the input. It is the Pitt-Peters inflow of two-bladed rotors: with
-  // uniform inflow the same comparison leaves 3.5e-4 of the peak roll rate,
-  // with Pitt-Peters 2.3e-2, with or without the coaxial coupling (measured
-  // on variants built from this file). The two-bladed rotors' 2/rev hub
-  // moments drive v1c, v1s at 2/rev (their lag, tau Omega ~ 4.5 rad, passes
-  // ~10 % of it), and the product of that 2/rev inflow with the blades' 2/rev
-  // coefficients has a mean that the time-invariant model, which keeps the
-  // inflow states as plain averaged states rather than harmonics, drops (an
-  // LTP effect). Bounds: the first-order part as measured, with ~30 % margin
-  // (lat 2.32e-2, lon 1.18e-2, ped 9.3e-4 of the peak).
-  EXPECT_LT(first, dc.first_order_bound * d1.peak);
-  // What remains after removing it is second order: halving the amplitude
-  // divides it by about four (measured 3.77, 4.15, 4.19; the a^3 term and
-  // the integration error, rtol 1e-8 against a remainder >= 5.7e-6, move it
-  // by a few per cent; [3.3, 4.7] rejects first (2) and third (8) order) ...
-  EXPECT_GT(second_a / second_h, 3.3);
-  EXPECT_LT(second_a / second_h, 4.7);
-  // ... and small: below 1e-3 of the peak (measured 0.8-1.6e-4) at these
-  // amplitudes (lat, lon 0.2 = 0.6 V; ped 0.4 = 2 V differential).
-  EXPECT_LT(second_a, 1e-3 * d1.peak);
+  // SPEC §11: the error falls about fourfold when the amplitude is halved
+  // (second order, as linearization predicts). [3.3, 4.7] rejects first (2)
+  // and third (8) order; the a^3 term and the integration error (rtol 1e-8
+  // against errors >= 5e-6) move the ratio by a few per cent.
+  EXPECT_GT(d1.error / d2.error, 3.3);
+  EXPECT_LT(d1.error / d2.error, 4.7);
+  // ... and small: below 1e-3 of the peak at these amplitudes (lat, lon
+  // 0.2 = 0.6 V; ped 0.4 = 2 V differential).
+  EXPECT_LT(d1.error, 1e-3 * d1.peak);
+}
+
+TEST_P(Trv80Doublet, FirstOrderErrorFallsAsTheHarmonicsRise) {
+  // The part of the error linear in the amplitude, 4 d(a/2) - d(a), at H = 1,
+  // 2, 4, 6 harmonics per rotor state. H = 1 cannot represent the two-bladed
+  // rotors' 2/rev: its inflow then acts as the averaged inflow of the earlier
+  // model, whose 2/rev coupling with the blades' 2/rev coefficients the
+  // time-invariant model dropped. From H = 2 on that coupling is kept.
+  const DoubletCase dc = GetParam();
+  if (dc.inflow_share == 0.0)
+    GTEST_SKIP() << dc.channel << ": no bound; its first-order floor is not the inflow's "
+                 << "(9.3e-4 of the peak with averaged inflow, 8.1e-4 with the harmonics)";
+  std::vector<double> rel;
+  const std::vector<int> hs = {1, 2, 4, 6};
+  for (const int h : hs) {
+    const Fixture& f = At(h);
+    ASSERT_TRUE(f.trim.converged) << f.trim.message;
+    const DoubletResult d1 = Doublet(f, dc.channel, dc.rate, dc.amplitude);
+    const DoubletResult d2 = Doublet(f, dc.channel, dc.rate, 0.5 * dc.amplitude);
+    rel.push_back(MaxAbs(4.0 * d2.diff - d1.diff) / d1.peak);
+    std::printf("[harmonics] %s H = %d: %zu states; error %.4e %.4e (a, a/2), ratio %.3f; "
+                "first-order part %.4e of peak\n",
+                dc.channel, h, f.lm.states.size(), d1.error, d2.error, d1.error / d2.error,
+                rel.back());
+  }
+  // The 2/rev inflow coupling was most of the H = 1 floor: on a variant of
+  // this file with uniform inflow (no inflow harmonics to drop) the earlier
+  // model left 3.5e-4 of the peak roll rate against 2.3e-2 with Pitt-Peters,
+  // so keeping the coupling must remove at least 90 % of the lat floor (lon:
+  // the same rotors' v1c, v1s about the other axis), at H = 2 and beyond.
+  // Beyond H = 2 the floor is measured flat (lat 1.248e-4, 1.248e-4,
+  // 1.238e-4 of the peak at H = 2, 4, 6): what remains is not truncation.
+  for (size_t k = 1; k < rel.size(); ++k)
+    EXPECT_LT(rel[k], (1.0 - dc.inflow_share) * rel[0]) << "H = " << hs[k] << " against H = 1";
 }
 
 INSTANTIATE_TEST_SUITE_P(Channels, Trv80Doublet,
-                         ::testing::Values(DoubletCase{"lat", "body.p", 0.2, 0.03},
-                                           DoubletCase{"lon", "body.q", 0.2, 0.015},
-                                           DoubletCase{"ped", "body.r", 0.4, 1.2e-3}),
+                         ::testing::Values(DoubletCase{"lat", "body.p", 0.2, 0.9},
+                                           DoubletCase{"lon", "body.q", 0.2, 0.9},
+                                           DoubletCase{"ped", "body.r", 0.4, 0.0}),
                          [](const ::testing::TestParamInfo<DoubletCase>& info) {
                            return std::string(info.param.channel);
                          });
