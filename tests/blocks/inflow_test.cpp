@@ -526,7 +526,10 @@ TEST(BladeElementPittPeters, DeclaresTheDiskRotorsInflowStates) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(pp.states()[pp.lambda_index() + k].name, names[k]);
     EXPECT_EQ(pp.states()[pp.lambda_index() + k].kind, colibri::StateKind::kDifferential);
-    EXPECT_TRUE(pp.states()[pp.lambda_index() + k].clock.empty());  // hub axes, not blade states
+    // Rotor states of the rotor's clock (periodic in psi, not blade states):
+    // the periodic trim and linearization expand them in harmonics of psi.
+    EXPECT_EQ(pp.states()[pp.lambda_index() + k].clock, "rotor.psi");
+    EXPECT_EQ(pp.states()[pp.lambda_index() + k].blade, -1);
   }
   BladeElementRotorConfig c = BladeRotor(InflowModel::kUniform);
   c.inflow.coaxial.partner = "lower";
@@ -671,11 +674,14 @@ TEST(BladeElementPittPeters, CoupledHoverTimeConstantFromThePeriodicLinearizatio
   const double tau = BladeCoupledTau(s);
   EXPECT_NEAR(tau, 0.0741, 5e-4);  // as the disk rotor's (same λ0: previous test)
   const colibri::LinearModel lm = colibri::Linearize(*s.ac, s.trim);
-  // ψ (δψ̇ = δΩ, a zero eigenvalue) and v0 v1c v1s; no blade states (rigid).
-  ASSERT_EQ(lm.states.size(), 4u);
+  // ψ (δψ̇ = δΩ, a zero eigenvalue) and the 2H + 1 = 9 harmonics of each of
+  // v0 v1c v1s (rotor states, default H = 4); no blade states (rigid). In
+  // hover the rows are ψ-independent, so the mean v0.h0 decouples from the
+  // harmonics (whose modes are the same shifted by inΩ).
+  ASSERT_EQ(lm.states.size(), 1u + 3u * 9u);
   bool found = false;
   for (const colibri::Mode& m : lm.modes) {
-    if (m.dominant_states.empty() || m.dominant_states[0] != "rotor.v0") continue;
+    if (m.dominant_states.empty() || m.dominant_states[0] != "rotor.v0.h0") continue;
     found = true;
     // The averaged rows equal the instantaneous ones in hover (ψ-independent
     // loads), whose exact derivatives give the closed form: 1e-8 relative
@@ -746,10 +752,19 @@ TEST(BladeElementPittPeters, AgreesWithTheDiskRotorInForwardFlight) {
   const Eigen::Vector3d wind(-30.0, 0.0, -1.0);
   auto be = StandWith<BladeElementRotorConfig>({ForwardBladeRotor(InflowModel::kPittPeters)}, wind);
   auto dk = StandWith<DiskRotorConfig>({ForwardDiskRotor(InflowModel::kPittPeters)}, wind);
-  const colibri::OperatingPoint b = colibri::Trim(*be, StandTrimSpec()).op;
+  const colibri::TrimResult bt = colibri::Trim(*be, StandTrimSpec());
+  const colibri::OperatingPoint b = bt.op;
   const colibri::OperatingPoint d = colibri::Trim(*dk, StandTrimSpec()).op;
+  // The blade rotor's inflow is expanded in harmonics of ψ: its mean is the
+  // constant harmonic (b.x holds the orbit at ψ0).
+  auto mean_of = [&](const std::string& n) {
+    for (size_t k = 0; k < bt.unknown_names.size(); ++k)
+      if (bt.unknown_names[k] == n + ".h0") return bt.unknowns[static_cast<long>(k)];
+    ADD_FAILURE() << "no unknown " << n << ".h0";
+    return 0.0;
+  };
   for (const char* n : {"rotor.v0", "rotor.v1c", "rotor.v1s"})
-    EXPECT_NEAR(b.x[be->StateIndex(n)], d.x[dk->StateIndex(n)], 1e-9) << n;
+    EXPECT_NEAR(mean_of(n), d.x[dk->StateIndex(n)], 1e-9) << n;
   const double t = d.x[dk->StateIndex("rotor.thrust")];
   EXPECT_NEAR(b.x[be->StateIndex("rotor.thrust")], t, 1e-9 * t);
   // Not a trivial case: a fore–aft gradient (Coleman) of metres per second.
@@ -771,7 +786,7 @@ TEST(BladeElementPittPeters, AgreesWithTheDiskRotorInForwardFlight) {
   const Eigen::VectorXd last = v0.segment(n - 49, 48);  // the third revolution (48 samples)
   const double mean = last.mean();
   const double ripple = 0.5 * (last.maxCoeff() - last.minCoeff());
-  const double v_trim = b.x[be->StateIndex("rotor.v0")];
+  const double v_trim = mean_of("rotor.v0");
   std::printf("v0 trim %.9f, third-revolution mean %.9f (diff %.2e), ripple half-amplitude %.3e m/s\n",
               v_trim, mean, mean - v_trim, ripple);
   // There is a 4/rev ripple (the instantaneous blade loads in forward flight;
