@@ -286,63 +286,65 @@
   <colibri:coaxial upper="rotor8" lower="rotor7"/>
 
   <!-- Notional direct-drive motors for a 12S (44.4 V nominal, 50.4 V full)
-       pack: K_e = 0.08 V s/rad (about 119 rpm/V), R_a = 0.12 ohm, B = 5e-5
-       N m s/rad, J = 6e-4 kg m^2 (the outrunner bell). Chosen for 35 V in hover without
-       interference; with the coaxial interference and Pitt-Peters inflow hover takes
-       40-42 V at 477-503 rad/s (README.md).
+       pack: K_e = 0.075 V s/rad (about 127 rpm/V), R_a = 0.105 ohm, B = 5e-5
+       N m s/rad, J = 6e-4 kg m^2 (the outrunner bell). K_e chosen for a mean
+       hover voltage of 75 % of the pack's nominal 44.4 V at the hover speeds
+       (430 and 406 rad/s), R_a for the motor size K_e^2/R_a of the earlier
+       0.08 V s/rad, 0.12 ohm motor (a rewind of it); README.md,
+       choose_design.py.
        -->
   <colibri:propulsion name="motor1" rotor="rotor1" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
   </colibri:propulsion>
   <colibri:propulsion name="motor2" rotor="rotor2" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
   </colibri:propulsion>
   <colibri:propulsion name="motor3" rotor="rotor3" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
   </colibri:propulsion>
   <colibri:propulsion name="motor4" rotor="rotor4" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
   </colibri:propulsion>
   <colibri:propulsion name="motor5" rotor="rotor5" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
   </colibri:propulsion>
   <colibri:propulsion name="motor6" rotor="rotor6" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
   </colibri:propulsion>
   <colibri:propulsion name="motor7" rotor="rotor7" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
   </colibri:propulsion>
   <colibri:propulsion name="motor8" rotor="rotor8" model="malpica_dc_motor">
-    <colibri:param name="Ke" value="0.08" unit="V*s/rad"/>
-    <colibri:param name="Ra" value="0.12" unit="ohm"/>
+    <colibri:param name="Ke" value="0.075" unit="V*s/rad"/>
+    <colibri:param name="Ra" value="0.105" unit="ohm"/>
     <colibri:param name="B" value="5e-5" unit="N*m*s/rad"/>
     <colibri:param name="J" value="6e-4" unit="kg*m^2"/>
     <colibri:param name="gear_ratio" value="1"/>
@@ -353,16 +355,17 @@
        pairs (B, D: rotors 3, 4, 7, 8); pitch up the front pairs (A, B: 1-4);
        yaw right speeds up the lower, ccw rotors (odd) and slows the upper, cw
        ones (even), whose drive torques then no longer cancel; col all eight.
-       Bias: about the mean hover voltage (40.1 V upper, 42.3 V lower). Limits: 0 V and a full 12S pack. -->
+       Bias: the mean hover voltage, 33.2 V (34.1 V lower, 32.4 V upper;
+       choose_design.py). Limits: 0 V and a full 12S pack. -->
   <colibri:mixer name="mixer" inputs="lat lon col ped">
-    <colibri:effector name="motor1.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="-3 3 5 5"/>
-    <colibri:effector name="motor2.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="-3 3 5 -5"/>
-    <colibri:effector name="motor3.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="3 3 5 5"/>
-    <colibri:effector name="motor4.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="3 3 5 -5"/>
-    <colibri:effector name="motor5.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="-3 -3 5 5"/>
-    <colibri:effector name="motor6.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="-3 -3 5 -5"/>
-    <colibri:effector name="motor7.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="3 -3 5 5"/>
-    <colibri:effector name="motor8.voltage" unit="V" bias="41.2" min="0" max="50.4" gains="3 -3 5 -5"/>
+    <colibri:effector name="motor1.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="-3 3 5 5"/>
+    <colibri:effector name="motor2.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="-3 3 5 -5"/>
+    <colibri:effector name="motor3.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="3 3 5 5"/>
+    <colibri:effector name="motor4.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="3 3 5 -5"/>
+    <colibri:effector name="motor5.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="-3 -3 5 5"/>
+    <colibri:effector name="motor6.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="-3 -3 5 -5"/>
+    <colibri:effector name="motor7.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="3 -3 5 5"/>
+    <colibri:effector name="motor8.voltage" unit="V" bias="33.2" min="0" max="50.4" gains="3 -3 5 -5"/>
   </colibri:mixer>
 
   <!-- delta = delta_pilot - K_sas (y - y_trim): rate and attitude feedback on

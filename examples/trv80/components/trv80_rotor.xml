@@ -15,9 +15,10 @@
      flow), not the generic table, because it is the file's own airfoil.
      Tip loss: none, as the disk model and the file's inflow model.
 
-     Chosen (README.md): root cutout 0.15 R; collective 15.3 deg at the axis
-     (6.0 deg at 0.75 R), so that the aircraft hovers close to the file's
-     nominal 418 rad/s. A hingeless carbon blade as an equivalent offset hinge
+     Chosen (README.md): root cutout 0.15 R; collective 16.65 deg at the axis
+     (7.39 deg at 0.75 R), so that the mean of the aircraft's eight hover
+     speeds (Pitt-Peters inflow, coaxial interference) is the file's nominal
+     418 rad/s (../choose_design.py recomputes it). A hingeless carbon blade as an equivalent offset hinge
      with a root spring: hinge offset e = 0.10 R, a uniform blade of 40 g
      outboard of it (I_beta = M ((1-e)R)^2 / 3 = 0.0012325 kg m^2,
      S_beta = M (1-e) R / 2 = 0.0060808 kg m), Lock number
@@ -44,7 +45,7 @@
   <colibri:param name="chord" value="0.055474" unit="m"/>
   <colibri:param name="twist" value="-12.35" unit="deg"/>
   <colibri:param name="root_cutout" value="0.15"/>
-  <colibri:param name="theta0" value="15.3" unit="deg"/>
+  <colibri:param name="theta0" value="16.65" unit="deg"/>
   <colibri:param name="lift_slope" value="5.73"/>
   <colibri:param name="drag0" value="0.01"/>
   <colibri:param name="drag2" value="3.49"/>

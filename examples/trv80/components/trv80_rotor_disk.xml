@@ -15,8 +15,8 @@
      C_T = sigma a alpha_mean / 6: d2 = 350 (sigma a / 6)^2 = 3.49.
 
      Chosen (README.md): root cutout 0.15 R (as the rotor-stand example);
-     collective 15.3 deg at the axis (6.0 deg at 0.75 R), so that the aircraft
-     hovers close to the file's nominal 418 rad/s; the blades hinged at the
+     collective 16.65 deg at the axis (7.39 deg at 0.75 R), the blade rotor's
+     (chosen there for a mean hover speed of 418 rad/s); the blades hinged at the
      centre with a root spring (a hingeless rotor as a stiff spring):
      I_beta = 0.0012325 kg m^2 per blade (the blade model's, about its hinge),
      Lock number gamma = rho a c R^4 / I_beta = 4.11 at sea level, and
@@ -31,7 +31,7 @@
   <colibri:param name="chord" value="0.055474" unit="m"/>
   <colibri:param name="twist" value="-12.35" unit="deg"/>
   <colibri:param name="root_cutout" value="0.15"/>
-  <colibri:param name="theta0" value="15.3" unit="deg"/>
+  <colibri:param name="theta0" value="16.65" unit="deg"/>
   <colibri:param name="lift_slope" value="5.73"/>
   <colibri:param name="drag0" value="0.01"/>
   <colibri:param name="drag2" value="3.49"/>
