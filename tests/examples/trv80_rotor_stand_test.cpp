@@ -1,13 +1,14 @@
 // The TRV-80 rotor stand with the individual-blade rotor
 // (examples/trv80_rotor_stand/trv80_rotor_stand_blades.urdf and its
 // prescribed-speed twin; README.md there): the trim at exactly 2500 RPM solves
-// for the voltage and satisfies the steady motor equation, the motor-trimmed
+// for the voltage that an independent blade-element/momentum model
+// (tests/support/hover_bemt.hpp) and the steady motor equation give, the motor-trimmed
 // rotor reproduces the prescribed-speed rotor (the report's check of its
 // Figure 8), trv80.md's derived check (one eighth of the TRV-80's weight at
 // 2500 RPM: C_T = 0.00999, C_T/sigma = 0.0955) is reproduced, the disk-model
 // stand (trv80_rotor_stand.urdf) agrees to the difference of the two lift laws,
 // and the voltage-step response (report Figure 9) settles at the re-trim with
-// the linear model's motor time constant. (The disk stand's own speed-mode
+// the linear model's motor time constant, which is the closed-form motor pole. (The disk stand's own speed-mode
 // tests are tests/propulsion/stand_consistency_test.cpp.)
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "colibri/colibri.hpp"
+#include "support/hover_bemt.hpp"
 
 namespace {
 
@@ -25,8 +27,51 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kRpm = 2500.0;
 constexpr double kOmega = kRpm * kPi / 30.0;  // 261.799 rad/s
 constexpr double kRho = 1.225, kR = 0.33782, kChord = 0.055474;  // the files, trv80.md
-// The notional motor of the stand files (SI, direct drive).
-constexpr double kKe = 0.05, kRa = 0.05, kB = 1e-5;
+// The notional motor of the stand files (SI, direct drive), and the polar
+// inertia of the stand's rotor (its rotor_inertia) and the motor's J.
+constexpr double kKe = 0.05, kRa = 0.05, kB = 1e-5, kInertia = 0.0038 + 1e-4;
+constexpr double kE = 0.10, kX0 = 0.15;  // hinge offset and root cutout (trv80_rotor.xml)
+
+// The stand's blade (trv80.md's geometry and lift slope; the stand files'
+// collective and profile drag 0.01 without the alpha^2 term) for the
+// independent hover model of tests/support/hover_bemt.hpp.
+colibri::testing::HoverBlade StandBlade(double theta0_deg) {
+  colibri::testing::HoverBlade b;
+  b.radius = kR;
+  b.chord = kChord;
+  b.lift_slope = 5.73;
+  b.drag0 = 0.01;
+  b.drag2 = 0.0;
+  b.theta0 = theta0_deg * kDeg;
+  b.twist = -12.35 * kDeg;
+  b.root_cutout = kX0;
+  b.rho = kRho;
+  return b;
+}
+
+// One isolated rotor in hover with uniform momentum inflow: v such that the
+// blade-element thrust at (Omega, v) is 2 rho A v^2 (Newton on v, 1e-13).
+struct StandHover {
+  double v = 0.0;
+  colibri::testing::HoverLoads loads;
+};
+StandHover IsolatedHover(const colibri::testing::HoverBlade& b, double omega) {
+  const double area = kPi * kR * kR;
+  StandHover s;
+  s.v = 5.0;
+  for (int it = 0; it < 60; ++it) {
+    const auto f = [&](double v) {
+      return colibri::testing::BladeElementHover(b, omega, v, kE).thrust - 2 * kRho * area * v * v;
+    };
+    const double r = f(s.v), h = 1e-6;
+    s.v -= r / ((f(s.v + h) - f(s.v - h)) / (2 * h));
+    if (std::abs(r) < 1e-13) break;
+  }
+  s.loads = colibri::testing::BladeElementHover(b, omega, s.v, kE);
+  return s;
+}
+// The steady motor equation for the voltage at a speed and torque.
+double MotorVoltage(double omega, double q) { return kKe * omega + kRa * (q + kB * omega) / kKe; }
 
 double Out(const colibri::Aircraft& ac, const colibri::OperatingPoint& op, const char* n) {
   return colibri::RevolutionAveragedOutputs(ac, op)[ac.OutputIndex(n)];
@@ -81,19 +126,33 @@ TEST_F(Trv80BladeStand, UsesTheAircraftsBladeRotor) {
 TEST_F(Trv80BladeStand, TrimAt2500RpmSolvesTheVoltage) {
   ASSERT_TRUE(trim_->converged) << trim_->message;
   const colibri::OperatingPoint& op = trim_->op;
-  // The target, to the trim tolerance (1e-8 of the rpm scale 2.5).
-  EXPECT_NEAR(Out(*blades_, op, "rotor1.rpm"), kRpm, 2.5e-8);
-  // Steady Malpica motor: 0 = (K_e/R_a)(V - K_e Omega) - B Omega - Q_A, to the
-  // row's convergence (1e-8 of K_e^2 Omega / R_a = 13 N m -> 1.3e-7 N m ->
-  // 1.3e-7 V); 1e-6 V with room for the torque state's own error.
-  const double om = State(*blades_, op, "motor1.omega"), q = State(*blades_, op, "rotor1.torque");
-  EXPECT_NEAR(op.u[blades_->InputIndex("motor1.voltage")], kKe * om + kRa * (q + kB * om) / kKe,
-              1e-6);
-  // README.md: 13.6957 V, 23.017 N (the disk stand: 13.694 V, 22.970 N).
-  EXPECT_NEAR(op.u[blades_->InputIndex("motor1.voltage")], 13.6957, 1e-4);
-  EXPECT_NEAR(State(*blades_, op, "rotor1.thrust"), 23.017, 1e-3);
-  // A hinged blade cones on the stand: 0.885 deg (README.md), positive.
-  EXPECT_NEAR(Out(*blades_, op, "rotor1.beta0") / kDeg, 0.885, 0.001);
+  // The independent hover model (tests/support/hover_bemt.hpp: blade
+  // elements with uniform momentum inflow, coning left out) at exactly 2500
+  // RPM: its thrust and torque to 5e-4 (coning of 0.9 deg: 1 - cos beta =
+  // 1.2e-4 on U_T, U_P and the thrust direction), and the voltage the steady
+  // motor equation gives with its torque: dV/dQ = R_a/K_e = 1 V/(N m) times
+  // 5e-4 Q (3e-4 N m): 3e-4 V. So the trim solved the voltage for 2500 RPM.
+  const StandHover h = IsolatedHover(StandBlade(18.0), kOmega);
+  const double v = op.u[blades_->InputIndex("motor1.voltage")];
+  std::printf("[stand] 2500 rpm: %.5f V (independent %.5f), thrust %.4f N (%.4f), torque "
+              "%.5f N m (%.5f)\n", v, MotorVoltage(kOmega, h.loads.torque),
+              State(*blades_, op, "rotor1.thrust"), h.loads.thrust,
+              State(*blades_, op, "rotor1.torque"), h.loads.torque);
+  EXPECT_NEAR(State(*blades_, op, "rotor1.thrust"), h.loads.thrust, 5e-4 * h.loads.thrust);
+  EXPECT_NEAR(State(*blades_, op, "rotor1.torque"), h.loads.torque, 5e-4 * h.loads.torque);
+  EXPECT_NEAR(v, MotorVoltage(kOmega, h.loads.torque), 3e-4);
+  // A hinged blade cones on the stand: the steady flap equation
+  // (blade_element_rotor.hpp), beta0 = M_a / (I_beta nu^2 Omega^2) to
+  // (2/3) beta^2 = 1.6e-4, with the independent model's thrust moment about
+  // the hinge (5e-4): 1e-3.
+  const auto* rotor = dynamic_cast<const colibri::BladeElementRotor*>(blades_->FindBlock("rotor1"));
+  ASSERT_NE(rotor, nullptr);
+  const double ib = rotor->flap_inertia();
+  const double nu2 = 1 + kE * kR * rotor->flap_moment() / ib +
+                     rotor->config().flap_stiffness / (ib * kOmega * kOmega);
+  const double beta = h.loads.flap_moment / (ib * nu2 * kOmega * kOmega);
+  EXPECT_GT(beta, 0.0);
+  EXPECT_NEAR(Out(*blades_, op, "rotor1.beta0"), beta, 1e-3 * beta);
 }
 
 TEST_F(Trv80BladeStand, MotorTrimmedRotorIsThePrescribedSpeedRotor) {
@@ -163,14 +222,26 @@ TEST_F(Trv80BladeStand, ReproducesTheDataFilesDerivedCheck) {
   const double th75 = t.op.p[blades_->ParamIndex("rotor1.theta0")] / kDeg - 0.75 * 12.35;
   const double est = (6 * ct / (sigma * 5.73) + 1.5 * std::sqrt(ct / 2)) / kDeg;
   EXPECT_NEAR(th75, est, 0.5);
-  EXPECT_NEAR(th75, 11.68, 0.01);
+  // The independent hover model's collective for that thrust (secant on
+  // theta0): its 5e-4 on the thrust at dT/dtheta ~ 2.5 N/deg near 34 N is
+  // 7e-3 deg; 0.01 deg.
+  const auto thrust_at = [&](double th) {
+    return IsolatedHover(StandBlade(th + 0.75 * 12.35), kOmega).loads.thrust - 27.99 * 9.80665 / 8;
+  };
+  double a = 10.0, b = 13.0, fa = thrust_at(a), fb = thrust_at(b);
+  for (int it = 0; it < 30 && std::abs(fb) > 1e-10; ++it) {
+    const double c = b - fb * (b - a) / (fb - fa);
+    a = b, fa = fb, b = c, fb = thrust_at(c);
+  }
+  std::printf("[stand] theta_75 for W/8 at 2500 rpm: %.4f deg (independent %.4f)\n", th75, b);
+  EXPECT_NEAR(th75, b, 0.01);
 }
 
 TEST_F(Trv80BladeStand, VoltageStepSettlesAtTheRetrimWithTheMotorTimeConstant) {
   // Report Figure 9: +5 % voltage step from the 2500 RPM trim. The speed must
   // end at the re-trim at the new voltage and rise with the time constant of
   // the linear model's motor pole (the slowest non-neutral eigenvalue; the
-  // blade modes have |lambda| > 100 /s). README.md: 2619.49 RPM, -14.00 /s.
+  // blade modes have |lambda| > 100 /s).
   const colibri::LinearModel lm = colibri::Linearize(*blades_, trim_->op);
   double pole = 0.0;
   for (const auto& m : lm.modes)
@@ -178,7 +249,15 @@ TEST_F(Trv80BladeStand, VoltageStepSettlesAtTheRetrimWithTheMotorTimeConstant) {
       pole = m.eigenvalue.real();
       break;
     }
-  EXPECT_NEAR(pole, -14.00, 0.01);
+  // The motor pole in closed form: (I_r + J) dOmega/dt = -(K_e^2/R_a + B +
+  // dQ/dOmega) dOmega, with dQ/dOmega = 2 Q / Omega in hover on a stand (C_Q
+  // does not depend on Omega, the uniform inflow being algebraic; the root
+  // spring's coning change is a 1e-4 effect), Q from the independent hover
+  // model (5e-4 of the 8 % that 2Q/Omega is of the damping): 1e-3.
+  const StandHover h = IsolatedHover(StandBlade(18.0), kOmega);
+  const double expected_pole =
+      -(kKe * kKe / kRa + kB + 2 * h.loads.torque / kOmega) / kInertia;
+  EXPECT_NEAR(pole, expected_pole, 1e-3 * std::abs(expected_pole));
   const int iv = blades_->InputIndex("motor1.voltage");
   const double v0 = trim_->op.u[iv];
   colibri::InputSignal step;
@@ -200,7 +279,22 @@ TEST_F(Trv80BladeStand, VoltageStepSettlesAtTheRetrimWithTheMotorTimeConstant) {
   const Eigen::VectorXd w = th.Series("motor1.omega");
   const double w0 = State(*blades_, trim_->op, "motor1.omega");
   const double w1 = State(*blades_, t1.op, "motor1.omega");
-  EXPECT_NEAR(Out(*blades_, t1.op, "rotor1.rpm"), 2619.49, 0.01);
+  // The re-trim's speed from the steady motor equation at the new voltage,
+  // K_e V = K_e^2 Omega + R_a (Q(Omega) + B Omega), with the independent
+  // model's torque at each trial speed (Newton): its 5e-4 on Q (3.3e-4 N m)
+  // moves Omega by R_a 3.3e-4 / (K_e^2 + R_a 2Q/Omega) = 1.7e-5 / 2.73e-3 =
+  // 6e-3 rad/s (2.3e-5 of the speed).
+  double om1 = w0;
+  for (int it = 0; it < 30; ++it) {
+    const auto f = [&](double om) {
+      const double q = IsolatedHover(StandBlade(18.0), om).loads.torque;
+      return kKe * 1.05 * v0 - kKe * kKe * om - kRa * (q + kB * om);
+    };
+    const double r = f(om1);
+    om1 -= r / ((f(om1 + 1e-3) - f(om1 - 1e-3)) / 2e-3);
+    if (std::abs(r) < 1e-12) break;
+  }
+  EXPECT_NEAR(w1, om1, 6e-3);
   // After 14 time constants the remaining transient is e^-14 = 8e-7 of the
   // 12 rad/s rise: 1e-5 rad/s, plus IDA's 1e-8 relative error.
   EXPECT_NEAR(w[w.size() - 1], w1, 2e-5 * w1);

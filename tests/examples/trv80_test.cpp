@@ -6,7 +6,11 @@
 // coaxial interference of its four pairs: the lower and upper rotors trim at
 // different speeds, with their torques balanced by the mixer's yaw channel),
 // its mixer moves the aircraft the way the pilot-input convention says, and its
-// rotor modes are the blade's flap equation. The comparison of time marching,
+// rotor modes are the blade's flap equation. The hover values are checked
+// against an independent blade-element and coaxial momentum model
+// (tests/support/hover_bemt.hpp) and closed forms, and the design point of
+// README.md (mean hover speed the nominal 418 rad/s of trv80.md, hover at 75 %
+// of the pack's nominal voltage) is tested. The comparison of time marching,
 // trim and linear model is tests/examples/trv80_consistency_test.cpp.
 // These check the example (its numbers and its wiring); the blocks have their
 // own tests.
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "colibri/colibri.hpp"
+#include "support/hover_bemt.hpp"
 #include "support/revolution_mean.hpp"
 
 namespace {
@@ -38,8 +43,37 @@ constexpr double kA = 5.73;      // lift slope [1/rad], trv80.md
 constexpr double kX0 = 0.15;     // root cutout (README.md)
 constexpr double kE = 0.10;      // hinge offset (README.md)
 constexpr double kMass = 27.99;  // aircraft mass [kg], trv80.md (61.7 lb)
-// Motor parameters of trv80.urdf (SI, direct drive).
-constexpr double kKe = 0.08, kRa = 0.12, kB = 5e-5;
+// Motor parameters of trv80.urdf (SI, direct drive; README.md "Design point").
+constexpr double kKe = 0.075, kRa = 0.105, kB = 5e-5;
+// The collective of components/trv80_rotor.xml (README.md "Design point") and
+// the rest of trv80.md's blade (twist, drag polar d0 + d2 alpha^2 with d2 =
+// 350 (sigma a / 6)^2 rounded to 3.49 as the file writes it).
+constexpr double kTheta0 = 16.65 * kPi / 180, kTwist = -12.35 * kPi / 180;
+constexpr double kDrag0 = 0.01, kDrag2 = 3.49;
+// trv80.md: the nominal rotor speed of the source file, 418 rad/s (3992 RPM),
+// which the design point makes the mean of the eight hover speeds.
+constexpr double kNominal = 418.0;
+// The 12S pack (README.md): 44.4 V nominal; the mixer bias of trv80.urdf.
+constexpr double kPackNominal = 44.4, kBias = 33.2;
+// The mixer's volts per unit col and ped (trv80.urdf: +5 col on every motor,
+// ped +5 on the lower, -5 on the upper ones).
+constexpr double kColGain = 5.0, kPedGain = 5.0;
+
+// The TRV-80 blade for the independent hover model (tests/support/hover_bemt.hpp).
+colibri::testing::HoverBlade Trv80Blade() {
+  colibri::testing::HoverBlade b;
+  b.blades = 2;
+  b.radius = kR;
+  b.chord = kChord;
+  b.lift_slope = kA;
+  b.drag0 = kDrag0;
+  b.drag2 = kDrag2;
+  b.theta0 = kTheta0;
+  b.twist = kTwist;
+  b.root_cutout = kX0;
+  b.rho = kRho;
+  return b;
+}
 
 std::string Rotor(int k) { return "rotor" + std::to_string(k); }
 std::string Motor(int k) { return "motor" + std::to_string(k); }
@@ -114,6 +148,9 @@ TEST(Trv80Description, EncodesTheDataFileGeometry) {
     EXPECT_DOUBLE_EQ(r.hinge_offset, kE);
     EXPECT_DOUBLE_EQ(r.initial_azimuth, 0.0);
     EXPECT_EQ(r.flap, colibri::FlapModel::kHinged);
+    // The collective of README.md's design point (the independent hover model
+    // below uses this value).
+    EXPECT_NEAR(r.theta0, kTheta0, 1e-15);
   }
 }
 
@@ -253,6 +290,11 @@ class Trv80Hover : public ::testing::Test {
     dtrim_ = new colibri::TrimResult(colibri::Trim(*disk_, colibri::TrimSpec{}));
     lo.quasi_static_rotors = false;
     dbare_ = new colibri::LinearModel(colibri::Linearize(*disk_, dtrim_->op, lo));
+    // The independent hover model of one pair (tests/support/hover_bemt.hpp):
+    // a quarter of the weight, the model's coaxial coefficients (checked
+    // against an independent quadrature in InducedVelocityIsCoaxialMomentumTheory).
+    pair_ = new colibri::testing::CoaxialHover(colibri::testing::SolveCoaxialHover(
+        Trv80Blade(), kMass * kG / 4, Delta(1), Delta(2), kNominal));
     std::printf("[timing] periodic trim of 8 blade rotors %.3f s (%d iterations), full "
                 "linearization %.3f s (%zu states)\n",
                 t_trim, trim_->iterations, t_lin, bare_->states.size());
@@ -261,6 +303,7 @@ class Trv80Hover : public ::testing::Test {
     for (auto* p : {sas_, bare_, qs_, dbare_}) delete p;
     delete trim_;
     delete dtrim_;
+    delete pair_;
     delete ac_;
     delete disk_;
   }
@@ -290,6 +333,15 @@ class Trv80Hover : public ::testing::Test {
   static colibri::LinearModel* sas_;
   static colibri::LinearModel* qs_;
   static colibri::LinearModel* dbare_;
+  static colibri::testing::CoaxialHover* pair_;
+  // The independent model's values for rotor k (odd: lower, even: upper).
+  static const colibri::testing::HoverLoads& Bemt(int k) { return pair_->loads[k % 2 ? 0 : 1]; }
+  static double BemtOmega(int k) { return pair_->omega[k % 2 ? 0 : 1]; }
+  // The steady Malpica motor (plugins/malpica_dc_motor, direct drive),
+  // 0 = (K_e/R_a)(V - K_e Omega) - B Omega - Q, written for V at a speed and
+  // torque, and for Omega at a voltage and torque.
+  static double MotorVoltage(double omega, double q) { return kKe * omega + kRa * (q + kB * omega) / kKe; }
+  static double MotorSpeed(double v, double q) { return (kKe * v - kRa * q) / (kKe * kKe + kRa * kB); }
 };
 colibri::Aircraft* Trv80Hover::ac_ = nullptr;
 colibri::Aircraft* Trv80Hover::disk_ = nullptr;
@@ -299,48 +351,64 @@ colibri::LinearModel* Trv80Hover::bare_ = nullptr;
 colibri::LinearModel* Trv80Hover::sas_ = nullptr;
 colibri::LinearModel* Trv80Hover::qs_ = nullptr;
 colibri::LinearModel* Trv80Hover::dbare_ = nullptr;
+colibri::testing::CoaxialHover* Trv80Hover::pair_ = nullptr;
 
 TEST_F(Trv80Hover, TrimBalancesWeightAndTorquesWithTwoRotorSpeeds) {
   ASSERT_TRUE(trim_->converged) << trim_->message;
   ASSERT_TRUE(dtrim_->converged) << dtrim_->message;
+  ASSERT_TRUE(pair_->converged);
   // The periodic trim carries the blade harmonics (4 per blade state, the default).
   EXPECT_EQ(trim_->op.periodic_harmonics, 4);
-  double thrust = 0.0;
   const double om_lower = X("motor1.omega"), om_upper = X("motor2.omega");
   for (int k = 1; k <= 8; ++k) {
-    // In hover every blade sees the same flow: the orbit is steady, so the
-    // thrust at the initial azimuths is its revolution mean.
-    thrust += X(Rotor(k) + ".thrust");
     // The four pairs are alike (the aircraft's symmetry): every lower rotor at
     // one speed, every upper one at another, to the trim's convergence
     // (1e-8 scaled) and below.
     EXPECT_NEAR(X(Motor(k) + ".omega"), k % 2 ? om_lower : om_upper, 1e-7 * om_lower) << Motor(k);
   }
-  // Vertical force balance in level hover: sum T = m g = 27.99 x 9.80665 N. The
-  // force rows converge to 1e-8 of the weight scale; 1e-6 N is 4e-9 of it.
-  EXPECT_NEAR(thrust, kMass * kG, 1e-6);
-  // Torque balance within each pair: the airframe's yaw moment in steady hover
-  // is the difference of the ccw (lower) and cw (upper) rotors' aerodynamic
-  // torques, so they are equal, to the yaw row's convergence (1e-8 of its
-  // scale, a few N m: 1e-7 N m).
-  for (int k = 1; k <= 8; k += 2)
-    EXPECT_NEAR(X(Rotor(k) + ".torque"), X(Rotor(k + 1) + ".torque"), 1e-7) << Rotor(k);
-  // The mixer's yaw channel sets that balance: the lower (odd) motors get
-  // +5 V per unit ped, the upper ones -5 V (trv80.urdf), so their voltages
-  // differ by 10 ped exactly (the mixer is linear; rounding only).
-  const double ped = trim_->op.u[ac_->InputIndex("ped")];
-  EXPECT_NEAR(X("motor1.voltage") - X("motor2.voltage"), 10.0 * ped, 1e-9);
+  // The speeds, thrusts and torques that carry the weight with each pair's
+  // torques balanced, from the independent blade-element and coaxial momentum
+  // model (tests/support/hover_bemt.hpp: a quarter of the weight per pair,
+  // Q_lower = Q_upper, T_i = 2 rho A v_i (v_i + delta_i v_j)). The trim
+  // imposes the force and yaw balance; what is tested is the rotor physics
+  // that then fixes two speeds. That model leaves out the coning (beta0 ~
+  // 0.5 deg: 1 - cos beta = 4e-5 on U_T, U_P and the thrust direction) and
+  // integrates with Simpson's rule (1e-10) against the blade model's Gauss
+  // rule: the loads at a given speed and inflow agree to ~1e-4, hence 5e-4 on
+  // thrust and torque; the speeds, with T ~ Omega^2 at the trimmed inflow,
+  // move by half the thrust error and the torque split by the same order:
+  // 2e-4 (0.09 rad/s).
+  for (int k : {1, 2}) {
+    SCOPED_TRACE(Rotor(k));
+    std::printf("[hover] %s: omega %.4f rad/s (independent model %.4f), thrust %.4f N (%.4f), "
+                "torque %.5f N m (%.5f)\n", Rotor(k).c_str(), X(Motor(k) + ".omega"),
+                BemtOmega(k), X(Rotor(k) + ".thrust"), Bemt(k).thrust, X(Rotor(k) + ".torque"),
+                Bemt(k).torque);
+    EXPECT_NEAR(X(Motor(k) + ".omega"), BemtOmega(k), 2e-4 * BemtOmega(k));
+    EXPECT_NEAR(X(Rotor(k) + ".thrust"), Bemt(k).thrust, 5e-4 * Bemt(k).thrust);
+    EXPECT_NEAR(X(Rotor(k) + ".torque"), Bemt(k).torque, 5e-4 * Bemt(k).torque);
+  }
   // The lower rotor works in the upper one's wake (delta = 1 against 0.70 the
-  // other way): at equal torque it carries less thrust at a higher speed, and
-  // the pedal that trims it is positive (more voltage on the lower rotors).
-  // README.md: 503.19 rad/s and 32.38 N (lower), 476.51 rad/s and 36.24 N
-  // (upper), ped 0.2136; the last digits printed.
-  EXPECT_GT(ped, 0.0);
-  EXPECT_NEAR(om_lower, 503.19, 0.01);
-  EXPECT_NEAR(om_upper, 476.51, 0.01);
-  EXPECT_NEAR(X("rotor1.thrust"), 32.38, 0.01);
-  EXPECT_NEAR(X("rotor2.thrust"), 36.24, 0.01);
-  EXPECT_NEAR(ped, 0.2136, 1e-4);
+  // other way): at equal torque it carries less thrust at a higher speed.
+  EXPECT_GT(om_lower, om_upper);
+  EXPECT_LT(X("rotor1.thrust"), X("rotor2.thrust"));
+  // The mixer's yaw channel sets the torque balance: the lower (odd) motors get
+  // +5 V per unit ped, the upper ones -5 V (trv80.urdf), so their voltages
+  // differ by 10 ped exactly (the mixer is linear; rounding only) ...
+  const double ped = trim_->op.u[ac_->InputIndex("ped")];
+  const double col = trim_->op.u[ac_->InputIndex("col")];
+  EXPECT_NEAR(X("motor1.voltage") - X("motor2.voltage"), 2 * kPedGain * ped, 1e-9);
+  // ... and the pedal and collective the trim needs are those of the voltages
+  // that the steady motor equation gives at the independent model's speeds and
+  // torque: V_l - V_u = 10 ped, (V_l + V_u)/2 = bias + 5 col. dV/dOmega = K_e
+  // = 0.075 V s/rad times 2e-4 Omega (0.086 rad/s) is 6.5e-3 V, dV/dQ = R_a/K_e
+  // = 1.4 V/(N m) times 5e-4 Q is 1e-3 V: 7.5e-3 V on each voltage, so 1.5e-3
+  // on ped (the difference over 10) and on col (the mean over 5).
+  const double vl = MotorVoltage(BemtOmega(1), Bemt(1).torque);
+  const double vu = MotorVoltage(BemtOmega(2), Bemt(2).torque);
+  EXPECT_GT(ped, 0.0);  // more voltage on the faster, lower rotors
+  EXPECT_NEAR(ped, (vl - vu) / (2 * kPedGain), 1.5e-3);
+  EXPECT_NEAR(col, (0.5 * (vl + vu) - kBias) / kColGain, 1.5e-3);
   // By symmetry no lateral or longitudinal input and a level attitude.
   for (const char* in : {"lat", "lon"})
     EXPECT_NEAR(trim_->op.u[ac_->InputIndex(in)], 0.0, 1e-9) << in;
@@ -348,11 +416,66 @@ TEST_F(Trv80Hover, TrimBalancesWeightAndTorquesWithTwoRotorSpeeds) {
   EXPECT_NEAR(X("body.theta"), 0.0, 1e-9);
   // The disk model shares the geometry, airfoil and inflow models: its hover
   // speeds differ only through the hinge (coning about an offset hinge, cos
-  // beta ~ 1 - 3e-5) and the quadrature; README.md: 503.19 against 503.30
-  // rad/s (lower), 0.022 %. 0.2 % bounds these; a different blade or inflow
-  // would be percents.
+  // beta ~ 1 - 4e-5), its lift law (a/2) sin 2 alpha against a alpha (a
+  // relative 2 alpha^2 / 3 ~ 1e-3 at the mean alpha ~ 0.04 rad, hence 5e-4 on
+  // the speed) and the quadrature; 0.2 % bounds these; a different blade or
+  // inflow would be percents.
   EXPECT_NEAR(om_lower, Xd("motor1.omega"), 0.002 * Xd("motor1.omega"));
   EXPECT_NEAR(om_upper, Xd("motor2.omega"), 0.002 * Xd("motor2.omega"));
+}
+
+TEST_F(Trv80Hover, HoversAtTheNominalSpeed) {
+  // README.md's design point: the mean of the eight hover speeds is
+  // trv80.md's nominal rotor speed, 418 rad/s (3992 RPM). The collective is
+  // written to 0.01 deg (components/trv80_rotor.xml), so the rounding leaves
+  // the mean within 0.005 deg x |d mean / d theta0| of 418; the slope is
+  // taken from the independent hover model (central difference, +-0.05 deg).
+  ASSERT_TRUE(pair_->converged);
+  double mean = 0.0;
+  for (int k = 1; k <= 8; ++k) mean += X(Motor(k) + ".omega") / 8;
+  colibri::testing::HoverBlade up = Trv80Blade(), dn = Trv80Blade();
+  const double dth = 0.05 * kPi / 180;
+  up.theta0 += dth;
+  dn.theta0 -= dth;
+  const auto pu = colibri::testing::SolveCoaxialHover(up, kMass * kG / 4, Delta(1), Delta(2), kNominal);
+  const auto pd = colibri::testing::SolveCoaxialHover(dn, kMass * kG / 4, Delta(1), Delta(2), kNominal);
+  ASSERT_TRUE(pu.converged && pd.converged);
+  const double slope =  // rad/s per deg of collective
+      (pu.omega[0] + pu.omega[1] - pd.omega[0] - pd.omega[1]) / 2 / (2 * 0.05);
+  std::printf("[design] mean hover speed %.4f rad/s (%.2f rpm); d mean/d theta0 %.2f rad/s per "
+              "deg\n", mean, mean * 30 / kPi, slope);
+  EXPECT_LT(slope, 0.0);  // more pitch, less speed for the same thrust
+  EXPECT_NEAR(mean, kNominal, 0.005 * std::abs(slope));
+  // The independent model's mean, to the same rounding and its own 2e-4.
+  EXPECT_NEAR(0.5 * (BemtOmega(1) + BemtOmega(2)), kNominal,
+              0.005 * std::abs(slope) + 2e-4 * kNominal);
+  // The nominal speed lies between the pair's two speeds (the lower rotor
+  // faster, in the upper one's wake).
+  EXPECT_GT(X("motor1.omega"), kNominal);
+  EXPECT_LT(X("motor2.omega"), kNominal);
+}
+
+TEST_F(Trv80Hover, HoverLeavesTheDesignVoltageMargin) {
+  // README.md's design point: K_e for a mean hover voltage of 75 % of the 12S
+  // pack's nominal 44.4 V (33.3 V), R_a = K_e^2 / K_m^2 with the reference
+  // motor's K_m^2 = 0.08^2/0.12, K_e rounded to 0.001 V s/rad (+-0.67 % of
+  // 0.075, which moves the voltage in proportion: +-0.5 points) and R_a to
+  // 0.005 ohm (+-2.4 % of the 1.9 V resistive drop: 0.1 point); hence
+  // 75 +- 0.6 %.
+  double vmean = 0.0, vmax = 0.0;
+  for (int k = 1; k <= 8; ++k) {
+    const double v = X(Motor(k) + ".voltage");
+    vmean += v / 8;
+    vmax = std::max(vmax, v);
+  }
+  EXPECT_NEAR(vmean / kPackNominal, 0.75, 0.006);
+  // The faster (lower) motors need the most, still below 80 % of the nominal
+  // voltage (the margin README.md asks for); and a full pack (50.4 V) is the
+  // mixer's limit, far above.
+  EXPECT_LT(vmax / kPackNominal, 0.80);
+  // The mixer bias is the mean hover voltage written to 0.1 V: within 0.05 V,
+  // so col trims within 0.01 of zero.
+  EXPECT_NEAR(vmean, kBias, 0.05);
 }
 
 TEST_F(Trv80Hover, InducedVelocityIsCoaxialMomentumTheory) {
@@ -379,29 +502,37 @@ TEST_F(Trv80Hover, InducedVelocityIsCoaxialMomentumTheory) {
     EXPECT_NEAR(X(Rotor(k) + ".v1s"), 0.0, 1e-9);
   }
   // The lower rotor's own induced velocity is smaller than the upper one's
-  // (it carries less thrust in more inflow): README.md 4.016 and 5.163 m/s,
-  // the total through the lower disk 9.179 m/s against 7.991.
-  EXPECT_NEAR(X("rotor1.v0"), 4.016, 1e-3);
-  EXPECT_NEAR(X("rotor2.v0"), 5.163, 1e-3);
+  // (it carries less thrust in more inflow); both are the independent hover
+  // model's (tests/support/hover_bemt.hpp), to half its 5e-4 on the thrust
+  // (v ~ sqrt(T)) and the torque split: 5e-4.
+  EXPECT_LT(X("rotor1.v0"), X("rotor2.v0"));
+  EXPECT_NEAR(X("rotor1.v0"), pair_->v[0], 5e-4 * pair_->v[0]);
+  EXPECT_NEAR(X("rotor2.v0"), pair_->v[1], 5e-4 * pair_->v[1]);
   // The pair's induced-power factor: induced power sum T (v0 + v_int) over
   // that of two isolated rotors sharing its thrust, 2 (T/2)^1.5/sqrt(2 rho A).
   // The model's bounds (theory.md 7.3): 1.309 far apart (delta_ul = 0) and
-  // sqrt(2) coplanar (delta = 1 both ways); README.md: 1.368.
+  // sqrt(2) coplanar (delta = 1 both ways). The independent model's value
+  // from its own thrusts and inflows, to their 5e-4 each: 1e-3.
   const double tp = X("rotor1.thrust") + X("rotor2.thrust");
   const double pi = X("rotor1.thrust") * VTotal(1) + X("rotor2.thrust") * VTotal(2);
-  const double kint = pi / (2 * std::pow(tp / 2, 1.5) / std::sqrt(2 * kRho * area));
+  const double ideal = 2 * std::pow(tp / 2, 1.5) / std::sqrt(2 * kRho * area);
+  const double kint = pi / ideal;
+  const double kint_bemt =
+      (Bemt(1).thrust * pair_->total[0] + Bemt(2).thrust * pair_->total[1]) / ideal;
   EXPECT_GT(kint, 1.309);
   EXPECT_LT(kint, std::sqrt(2.0));
-  EXPECT_NEAR(kint, 1.368, 1e-3);
-  // Figure of merit of the aircraft against isolated rotors, the ideal power
-  // 8 (T/8)^1.5 / sqrt(2 rho A) over the rotors' power: the file's heavy drag
-  // polar gave 0.46 without interference (README.md), and the interference
-  // costs induced power and, at fixed pitch, the higher speeds profile power
-  // (~Omega^3): 0.33 (README.md).
+  EXPECT_NEAR(kint, kint_bemt, 1e-3 * kint_bemt);
+  // Rotor power: the revolution-mean aerodynamic power of the rotors against
+  // the independent model's sum of Q Omega (its 5e-4 on Q and 2e-4 on Omega:
+  // 1e-3), and the figure of merit against isolated rotors, the ideal power
+  // 8 (T/8)^1.5 / sqrt(2 rho A) over it.
   double p_rotor = 0.0;
   for (int k = 1; k <= 8; ++k) p_rotor += Y(Rotor(k) + ".power");
+  const double p_bemt = 4 * (Bemt(1).torque * BemtOmega(1) + Bemt(2).torque * BemtOmega(2));
+  EXPECT_NEAR(p_rotor, p_bemt, 1e-3 * p_bemt);
   const double fm = 8 * std::pow(kMass * kG / 8, 1.5) / std::sqrt(2 * kRho * area) / p_rotor;
-  EXPECT_NEAR(fm, 0.33, 0.01);
+  std::printf("[hover] induced-power factor of a pair %.4f, rotor power %.1f W, figure of merit "
+              "%.4f\n", kint, p_rotor, fm);
 }
 
 TEST_F(Trv80Hover, ConingAboutTheOffsetHingeIsTheMomentBalance) {
@@ -419,7 +550,7 @@ TEST_F(Trv80Hover, ConingAboutTheOffsetHingeIsTheMomentBalance) {
   // estimates of the same kind, and the ratio cancels most of what they
   // neglect (drag, phi^2 ~ 0.4 %); 2 %. Checked on a lower and an upper rotor,
   // whose inflow ratios differ (0.054 and 0.050).
-  const double th0 = 15.3 * kPi / 180, tw = -12.35 * kPi / 180;
+  const double th0 = kTheta0, tw = kTwist;
   const colibri::BladeElementRotor& rotor = BladeRotor(*ac_, 1);
   const double ib = rotor.flap_inertia();
   for (int k : {1, 2}) {
@@ -438,35 +569,48 @@ TEST_F(Trv80Hover, ConingAboutTheOffsetHingeIsTheMomentBalance) {
     const double nu2_d = 1 + 95.0 / (ib * om_d * om_d);  // trv80_rotor_disk.xml: K_beta = 95
     EXPECT_NEAR(beta_b / beta_d, num / den * nu2_d / nu2_b, 0.02 * beta_b / beta_d) << Rotor(k);
   }
-  // README.md: 0.422 / 0.520 deg (blades, lower / upper) and 0.515 / 0.628 deg
-  // (disk). Less than without interference (0.617 deg at 416.6 rad/s, 34.31 N):
-  // beta0 ~ T / (I_beta nu^2 Omega^2) and nu^2 Omega^2 = 1.1667 Omega^2 +
-  // K_beta / I_beta grows with the speed; for the lower rotor 0.617 x
-  // (32.38 / 34.31) x (250360 / 343290) = 0.425 deg, the rest the changed
-  // load distribution.
-  EXPECT_NEAR(Y("rotor1.beta0") * 180 / kPi, 0.422, 0.001);
-  EXPECT_NEAR(Y("rotor2.beta0") * 180 / kPi, 0.520, 0.001);
-  EXPECT_NEAR(Xd("rotor1.beta0") * 180 / kPi, 0.515, 0.001);
-  EXPECT_NEAR(Xd("rotor2.beta0") * 180 / kPi, 0.628, 0.001);
+  // The blade model's coning itself, from its steady flap equation
+  // (blade_element_rotor.hpp; beta_dot = 0, body still):
+  // Omega^2 sin beta (eR S_beta + I_beta cos beta) + K_beta beta = M_a, i.e.
+  // beta0 = M_a / (I_beta nu^2 Omega^2) to (2/3) beta^2 ~ 6e-5, with M_a the
+  // thrust moment about the hinge of the independent hover model at its own
+  // speed and inflow (tests/support/hover_bemt.hpp: its 5e-4 on the loads and
+  // 2e-4 on Omega^2); 1e-3.
+  for (int k : {1, 2}) {
+    const double om = BemtOmega(k);
+    const double ma =
+        colibri::testing::BladeElementHover(Trv80Blade(), om, pair_->total[k % 2 ? 0 : 1], kE)
+            .flap_moment;
+    const double nu2 =
+        1 + kE * kR * rotor.flap_moment() / ib + rotor.config().flap_stiffness / (ib * om * om);
+    const double beta = ma / (ib * nu2 * om * om);
+    EXPECT_NEAR(Y(Rotor(k) + ".beta0"), beta, 1e-3 * beta) << Rotor(k);
+  }
 }
 
-TEST_F(Trv80Hover, MotorsSatisfyTheSteadyMotorEquation) {
-  // Steady Malpica DC motor (plugins/malpica_dc_motor, direct drive):
-  // 0 = (K_e/R_a)(V - K_e Omega) - B Omega - Q_A, solved for V. The row converges
-  // to 1e-8 of its scale K_e^2/R_a Omega_nom = 22 N m: 2.2e-7 N m -> 3e-7 V;
-  // 1e-6 V leaves room for the torque state's own trim error. (Hover is a
-  // steady orbit: the torque at the initial azimuths is its mean.)
+TEST_F(Trv80Hover, MotorsTurnAtTheSpeedTheirSteadyEquationGives) {
+  // The steady Malpica DC motor (plugins/malpica_dc_motor, direct drive),
+  // 0 = (K_e/R_a)(V - K_e Omega) - B Omega - Q, solved for the speed at the
+  // trimmed voltage and the torque of the independent hover model
+  // (tests/support/hover_bemt.hpp, not the trim's own torque state):
+  // Omega = (K_e V - R_a Q)/(K_e^2 + R_a B). Its 5e-4 on Q (6.6e-4 N m) moves
+  // Omega by R_a/K_e^2 x 6.6e-4 = 0.012 rad/s; 0.015.
   for (int k = 1; k <= 8; ++k) {
-    const double om = X(Motor(k) + ".omega"), q = X(Rotor(k) + ".torque");
-    EXPECT_NEAR(X(Motor(k) + ".voltage"), kKe * om + kRa * (q + kB * om) / kKe, 1e-6) << Motor(k);
+    const double v = X(Motor(k) + ".voltage");
+    EXPECT_NEAR(X(Motor(k) + ".omega"), MotorSpeed(v, Bemt(k).torque), 0.015) << Motor(k);
   }
-  // README.md: 42.27 V (lower) and 40.13 V (upper) of a 12S pack's 44.4 V
-  // nominal, 5523.4 W electrical in all (4006.6 W without interference).
-  EXPECT_NEAR(X("motor1.voltage"), 42.27, 0.01);
-  EXPECT_NEAR(X("motor2.voltage"), 40.13, 0.01);
-  double p = 0.0;
-  for (int k = 1; k <= 8; ++k) p += Y(Motor(k) + ".electrical_power");
-  EXPECT_NEAR(p, 5523.4, 1.0);
+  // Energy: the electrical power V i = Q Omega + i^2 R_a + B Omega^2 in steady
+  // state (the plugin's energy statement), with the steady current
+  // i = (Q + B Omega)/K_e, from the independent model's Q and Omega: their
+  // 5e-4 and 2e-4, 1e-3 of the total.
+  double p = 0.0, expected = 0.0;
+  for (int k = 1; k <= 8; ++k) {
+    p += Y(Motor(k) + ".electrical_power");
+    const double om = BemtOmega(k), q = Bemt(k).torque, i = (q + kB * om) / kKe;
+    expected += q * om + i * i * kRa + kB * om * om;
+  }
+  EXPECT_NEAR(p, expected, 1e-3 * expected);
+  std::printf("[hover] electrical power %.1f W\n", p);
 }
 
 // The second Markov parameter A B: the initial angular (or heave) acceleration
@@ -555,29 +699,81 @@ TEST_F(Trv80Hover, HeaveDampingIsTheCoaxialBladeElementMomentumValue) {
   }
   const double heave = qs_->A(w, w) - awi.dot(aii.partialPivLu().solve(aiw));
   EXPECT_NEAR(heave, zw, 0.02 * std::abs(zw));
-  // README.md: -0.6313 /s, against -0.709 without interference (the closed
-  // form above with delta = 0): the lower rotor in the upper wake damps heave
-  // 11 % less.
-  EXPECT_NEAR(heave, -0.6313, 1e-4);
+  std::printf("[hover] heave damping %.5f /s, closed form %.5f /s\n", heave, zw);
 }
 
 TEST_F(Trv80Hover, BareAirframeHasTheClassicHoverModes) {
   // A multirotor in hover: an unstable low-frequency oscillation in pitch and one
   // in roll (speed stability M_u, L_v against the damping M_q, L_p), a heave
   // subsidence, everything else stable or neutral (position, heading, the
-  // azimuths). README.md: 0.119 +- 0.985i (pitch) and 0.119 +- 1.211i (roll).
+  // azimuths).
   int unstable_pairs = 0;
-  for (const auto& mode : bare_->modes) {
-    if (mode.eigenvalue.real() <= 1e-7) continue;  // neutral: <= 2e-10
-    if (mode.eigenvalue.imag() > 0.0) ++unstable_pairs;
-    // slow and lightly unstable: 0.3-1.5 rad/s, damping between -0.2 and 0
-    EXPECT_GT(mode.frequency, 0.3);
-    EXPECT_LT(mode.frequency, 1.5);
-    EXPECT_GT(mode.damping, -0.2);
-  }
+  for (const auto& mode : bare_->modes)
+    if (mode.eigenvalue.real() > 1e-7 && mode.eigenvalue.imag() > 0.0) ++unstable_pairs;
   EXPECT_EQ(unstable_pairs, 2) << "one hover oscillation in pitch, one in roll";
   EXPECT_EQ(bare_->states.size(), 340u)
       << "12 body, 8 motor, 8 azimuth, 8 x 3 inflow, 8 x 2 x 2 x 9 harmonics";
+  // The oscillations are the classic hover cubic (Padfield, Helicopter Flight
+  // Dynamics, 2nd ed., section 4.4: the roots of det(sI - A3) with A3 the
+  // (u, q, theta) block, X_u, X_q, -g, M_u, M_q, and likewise (v, p, phi) in
+  // roll) of the body-only model: the quasi-static-rotor model with its motor
+  // and inflow states made quasi-steady (residualized) and the neutral states
+  // (position, heading, azimuths; nothing depends on them, checked) left out.
+  // Residualizing the motor lag (pole ~ -14 /s) and the inflow (~ -77 /s) in
+  // loops at |lambda| ~ 1-1.3 rad/s changes the roots by O(|lambda| / 14) ~ 9 %:
+  // 10 % of |lambda|. The quasi-static-rotor model's modes are compared (the
+  // full model's differ from them by < 5 %: QuasiStaticRotorsKeepTheBodyModes).
+  const colibri::LinearModel& m = *qs_;
+  std::vector<int> keep, fast;
+  for (const char* s : {"body.u", "body.v", "body.w", "body.p", "body.q", "body.r", "body.phi",
+                        "body.theta"})
+    keep.push_back(Row(m, s));
+  for (size_t i = 0; i < m.states.size(); ++i) {
+    const std::string& n = m.states[i];
+    const bool neutral = n.find(".psi") != std::string::npos || n == "body.x" ||
+                         n == "body.y" || n == "body.z";
+    if (neutral) {  // no row depends on a neutral state
+      EXPECT_LT(m.A.col(static_cast<long>(i)).cwiseAbs().maxCoeff(), 1e-9) << n;
+    }
+    if (n.rfind("body.", 0) == 0 || neutral) continue;
+    fast.push_back(static_cast<int>(i));
+  }
+  ASSERT_EQ(fast.size(), 32u);  // 8 motor speeds, 24 inflow states
+  const auto block = [&](const std::vector<int>& r, const std::vector<int>& c) {
+    Eigen::MatrixXd b(static_cast<long>(r.size()), static_cast<long>(c.size()));
+    for (size_t i = 0; i < r.size(); ++i)
+      for (size_t j = 0; j < c.size(); ++j) b(static_cast<long>(i), static_cast<long>(j)) = m.A(r[i], c[j]);
+    return b;
+  };
+  const Eigen::MatrixXd ar = block(keep, keep) -
+                             block(keep, fast) * block(fast, fast).partialPivLu().solve(block(fast, keep));
+  const auto cubic = [&](int vel, int rate, int angle) {  // indices into keep
+    Eigen::Matrix3d a3;
+    const int idx[3] = {vel, rate, angle};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) a3(i, j) = ar(idx[i], idx[j]);
+    const Eigen::Vector3cd ev = Eigen::EigenSolver<Eigen::Matrix3d>(a3).eigenvalues();
+    for (int i = 0; i < 3; ++i)
+      if (ev[i].imag() > 0.0) return ev[i];
+    return std::complex<double>(0.0, 0.0);
+  };
+  const auto qs = BodyModes(*qs_);
+  const auto nearest = [&](std::complex<double> z) {
+    std::complex<double> best = qs.front();
+    for (const auto& q : qs)
+      if (std::abs(q - z) < std::abs(best - z)) best = q;
+    return best;
+  };
+  const std::complex<double> pitch = cubic(0, 4, 7), roll = cubic(1, 3, 6);
+  std::printf("[modes] hover cubic: pitch %.4f%+.4fi (model %.4f%+.4fi), roll %.4f%+.4fi "
+              "(model %.4f%+.4fi)\n",
+              pitch.real(), pitch.imag(), nearest(pitch).real(), nearest(pitch).imag(),
+              roll.real(), roll.imag(), nearest(roll).real(), nearest(roll).imag());
+  for (const auto& z : {pitch, roll}) {
+    ASSERT_GT(z.imag(), 0.0);
+    EXPECT_GT(z.real(), 0.0);  // the cubic's oscillation is unstable too
+    EXPECT_LT(std::abs(nearest(z) - z), 0.1 * std::abs(z)) << z << " " << nearest(z);
+  }
 }
 
 TEST_F(Trv80Hover, RotorModesAreTheBladeFlapEquation) {
@@ -700,12 +896,23 @@ TEST(Trv80CentralHinge, BladeModelWithTheDiskHingeHasTheDiskBodyModes) {
 
 TEST_F(Trv80Hover, SasStabilizesEveryMode) {
   // With the SAS every mode is stable or neutral (|lambda| < 1e-7: position,
-  // heading with yaw-rate feedback only, the azimuths). README.md: slowest
-  // non-neutral -0.10 /s.
+  // heading with yaw-rate feedback only, the azimuths), with a margin: no
+  // non-neutral mode slower than 0.05 /s (a time to half of 14 s at most).
   for (const auto& mode : sas_->modes) {
     if (std::abs(mode.eigenvalue) < 1e-7) continue;
     EXPECT_LT(mode.eigenvalue.real(), -0.05) << mode.eigenvalue;
   }
+  // Sensible damping (README.md's SAS design: attitude loops of ~5 rad/s with
+  // damping 0.7 in a single-axis estimate): every oscillatory body mode
+  // (below 20 rad/s) damped at least 0.5, the design's 0.7 less what the motor
+  // lag (tau ~ 75 ms: 20-35 deg of phase at 5-10 rad/s) may take.
+  int oscillatory = 0;
+  for (const auto& mode : sas_->modes)
+    if (mode.frequency < 20.0 && mode.eigenvalue.imag() > 1e-6) {
+      ++oscillatory;
+      EXPECT_GT(mode.damping, 0.5) << mode.eigenvalue;
+    }
+  EXPECT_EQ(oscillatory, 2) << "the pitch and roll attitude loops";
 }
 
 // The linear model against time marching: tests/examples/trv80_consistency_test.cpp.
