@@ -372,7 +372,7 @@ TEST_F(Trv80Hover, TrimBalancesWeightAndTorquesWithTwoRotorSpeeds) {
   // Q_lower = Q_upper, T_i = 2 rho A v_i (v_i + delta_i v_j)). The trim
   // imposes the force and yaw balance; what is tested is the rotor physics
   // that then fixes two speeds. That model leaves out the coning (beta0 ~
-  // 0.5 deg: 1 - cos beta = 4e-5 on U_T, U_P and the thrust direction) and
+  // 0.6-0.7 deg: 1 - cos beta = 6-8e-5 on U_T, U_P and the thrust direction) and
   // integrates with Simpson's rule (1e-10) against the blade model's Gauss
   // rule: the loads at a given speed and inflow agree to ~1e-4, hence 5e-4 on
   // thrust and torque; the speeds, with T ~ Omega^2 at the trimmed inflow,
@@ -416,7 +416,7 @@ TEST_F(Trv80Hover, TrimBalancesWeightAndTorquesWithTwoRotorSpeeds) {
   EXPECT_NEAR(X("body.theta"), 0.0, 1e-9);
   // The disk model shares the geometry, airfoil and inflow models: its hover
   // speeds differ only through the hinge (coning about an offset hinge, cos
-  // beta ~ 1 - 4e-5), its lift law (a/2) sin 2 alpha against a alpha (a
+  // beta ~ 1 - 8e-5), its lift law (a/2) sin 2 alpha against a alpha (a
   // relative 2 alpha^2 / 3 ~ 1e-3 at the mean alpha ~ 0.04 rad, hence 5e-4 on
   // the speed) and the quadrature; 0.2 % bounds these; a different blade or
   // inflow would be percents.

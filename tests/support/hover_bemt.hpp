@@ -13,9 +13,9 @@
 // over the blade from the root cutout x0 to the tip (no tip loss) by Simpson's
 // rule on 400 intervals (error ~1e-10 relative for these smooth integrands).
 // Blade coning is left out: about an offset hinge it changes U_T, U_P and the
-// thrust direction by (1 - cos beta) ~ beta^2 / 2 = 4e-5 at the TRV-80's
-// 0.5 deg, which bounds how closely this model can match the library's blade
-// model (which keeps it). Momentum theory in hover: T = 2 rho A v (v + delta
+// thrust direction by (1 - cos beta) ~ beta^2 / 2 = 6-8e-5 at the TRV-80's
+// 0.6-0.7 deg in hover (1.2e-4 at the stand's 0.9 deg), which bounds how
+// closely this model can match the library's blade model (which keeps it). Momentum theory in hover: T = 2 rho A v (v + delta
 // v_partner), V = v + delta v_partner (the coaxial model of docs/theory.md
 // §7.3 with its coefficients delta passed in).
 
