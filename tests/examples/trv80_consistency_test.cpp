@@ -159,7 +159,8 @@ TEST(Trv80Collective, StepSettlesOnTheClimbTrim) {
   // last point (fine samples) for the revolution mean at the end. The heave
   // mode in the climb decays at about 0.74 1/s (measured from this run: the
   // distance to the trim fell from 1.38e-3 m/s at 9 s to 1.5e-4 at 12 s), so
-  // at 18 s about 2e-6 m/s of the 0.37 m/s change remains.
+  // at 18 s about 2e-6 m/s of the 0.49 m/s change remains (measured on the
+  // earlier 15.3 deg collective, 0.37 m/s).
   colibri::SimulationOptions so;
   so.duration = 18.0;
   so.output_interval = 0.05;
@@ -208,12 +209,12 @@ TEST(Trv80Collective, StepSettlesOnTheClimbTrim) {
     std::printf("[collective] %s: turn trim %.6f, simulated %.6f rad/s\n", m.c_str(), om_trim,
                 om[om.size() - 1]);
     // The speeds settle with the climb rate (the inflow sets the torque):
-    // dOmega/dw ~ 20 rad/s per m/s here (the 0.37 m/s climb raised them by
-    // ~6 rad/s beyond the voltage step's direct effect), so the 2e-5 m/s below
-    // is 4e-4 rad/s.
+    // dOmega/dw ~ 20 rad/s per m/s (measured on the earlier 15.3 deg
+    // collective: the 0.37 m/s climb raised the speeds by ~6 rad/s beyond the
+    // voltage step's direct effect), so the 2e-5 m/s below is 4e-4 rad/s.
     EXPECT_NEAR(om[om.size() - 1], om_trim, 4e-4) << m;
   }
-  // A collective increase climbs: +0.5 V gives 0.37 m/s.
+  // A collective increase climbs: +0.5 V gives 0.49 m/s.
   EXPECT_GT(trim_rate, 0.3);
   // Tolerance: the heave mode (0.74 1/s in the climb, measured from the run)
   // leaves ~2e-6 m/s at 18 s; the yaw-rate mode (-0.84 1/s) less; IDA at
@@ -305,14 +306,14 @@ TEST(Trv80Collective, RotorSpeedFollowsTheMotorPole) {
                 "rise %.3f rad/s; %.2f s wall\n",
                 m.c_str(), tau_nl, tau_li, nl[ns - 1], t_sim);
     // Time marching and the linear model give the same fitted time constant:
-    // the response is 1.1 % of the speed, so the nonlinearity moves tau by
+    // the response is 1.4 % of the speed, so the nonlinearity moves tau by
     // about that fraction of itself at most; 0.5 % (observed 0.07-0.1 %).
     EXPECT_NEAR(tau_nl, tau_li, 0.005 * tau_li) << m;
     // And it is the motor pole: inside the span of the linear model's motor
-    // time constants (69.4-72.4 ms; the collective step excites the lower-
+    // time constants (67.6-71.0 ms; the collective step excites the lower-
     // and upper-rotor modes together, and the single-exponential fit with a
     // drift blends them and the slower heave coupling), widened by 2 %
-    // (observed 72.7 ms for motor1: 0.4 % beyond the slowest pole).
+    // (observed 71.35 ms for motor1: 0.5 % beyond the slowest pole).
     EXPECT_GT(tau_nl, 0.98 * (-1.0 / motor.front())) << m;
     EXPECT_LT(tau_nl, 1.02 * (-1.0 / motor.back())) << m;
   }
@@ -435,7 +436,7 @@ TEST_P(Trv80Doublet, FollowsTheLinearModelToSecondOrder) {
   // Sign conventions (README.md): + lat rolls right, + lon pitches nose up,
   // + ped yaws nose right.
   EXPECT_GT(d1.first_rate, 0.0);
-  // The raw error halves with the amplitude (ratios 2.00-2.05 measured): the
+  // The raw error halves with the amplitude (ratios 2.00-2.06 measured): the
   // time-invariant model misses a part of the response that is *linear* in
   // the input. It is the Pitt-Peters inflow of two-bladed rotors: with
   // uniform inflow the same comparison leaves 3.5e-4 of the peak roll rate,
@@ -446,23 +447,24 @@ TEST_P(Trv80Doublet, FollowsTheLinearModelToSecondOrder) {
   // coefficients has a mean that the time-invariant model, which keeps the
   // inflow states as plain averaged states rather than harmonics, drops (an
   // LTP effect). Bounds: the first-order part as measured, with ~30 % margin
-  // (lat 2.32e-2, lon 1.18e-2, ped 9.3e-4 of the peak).
+  // (lat 1.80e-2, lon 8.8e-3, ped 8.5e-4 of the peak at the design point of
+  // README.md).
   EXPECT_LT(first, dc.first_order_bound * d1.peak);
   // What remains after removing it is second order: halving the amplitude
-  // divides it by about four (measured 3.77, 4.15, 4.19; the a^3 term and
-  // the integration error, rtol 1e-8 against a remainder >= 5.7e-6, move it
+  // divides it by about four (measured 4.30, 4.11, 4.07; the a^3 term and
+  // the integration error, rtol 1e-8 against a remainder >= 1.6e-6, move it
   // by a few per cent; [3.3, 4.7] rejects first (2) and third (8) order) ...
   EXPECT_GT(second_a / second_h, 3.3);
   EXPECT_LT(second_a / second_h, 4.7);
-  // ... and small: below 1e-3 of the peak (measured 0.8-1.6e-4) at these
+  // ... and small: below 1e-3 of the peak (measured 0.9-1.5e-4) at these
   // amplitudes (lat, lon 0.2 = 0.6 V; ped 0.4 = 2 V differential).
   EXPECT_LT(second_a, 1e-3 * d1.peak);
 }
 
 INSTANTIATE_TEST_SUITE_P(Channels, Trv80Doublet,
-                         ::testing::Values(DoubletCase{"lat", "body.p", 0.2, 0.03},
-                                           DoubletCase{"lon", "body.q", 0.2, 0.015},
-                                           DoubletCase{"ped", "body.r", 0.4, 1.2e-3}),
+                         ::testing::Values(DoubletCase{"lat", "body.p", 0.2, 0.024},
+                                           DoubletCase{"lon", "body.q", 0.2, 0.0115},
+                                           DoubletCase{"ped", "body.r", 0.4, 1.1e-3}),
                          [](const ::testing::TestParamInfo<DoubletCase>& info) {
                            return std::string(info.param.channel);
                          });

@@ -631,7 +631,7 @@ TEST_F(Trv80Hover, PilotInputsMoveTheAircraftTheConventionalWay) {
   // Each input is nearly decoupled from the other axes. Not exactly: every lower
   // rotor turns ccw and every upper one cw, so the hub z offsets (+-0.027 m)
   // couple roll and pitch through the flapping (README.md); 1e-3 of the
-  // on-axis value bounds it (observed below 1e-4).
+  // on-axis value bounds it (observed below 1e-15: the mirror-image pairs cancel it).
   EXPECT_LT(std::abs(ab(q, In(lm, "lat"))), 1e-3 * ab(p, In(lm, "lat")));
   EXPECT_LT(std::abs(ab(r, In(lm, "lat"))), 1e-3 * ab(p, In(lm, "lat")));
   EXPECT_LT(std::abs(ab(p, In(lm, "lon"))), 1e-3 * ab(q, In(lm, "lon")));
@@ -639,7 +639,7 @@ TEST_F(Trv80Hover, PilotInputsMoveTheAircraftTheConventionalWay) {
   // The pedal moves the heave too: it speeds the lower rotors and slows the
   // upper ones, which work at different speeds and inflows, so their thrust
   // changes no longer cancel (they did to 1e-4 without interference).
-  // Observed 6.8 % of the collective's effect; bounded at 10 %.
+  // Observed 5.2 % of the collective's effect; bounded at 10 %.
   EXPECT_LT(std::abs(ab(w, In(lm, "ped"))), 0.1 * std::abs(ab(w, In(lm, "col"))));
 }
 
@@ -808,9 +808,9 @@ TEST_F(Trv80Hover, RotorModesAreTheBladeFlapEquation) {
   // Every rotor and inflow mode is stable and well damped: the 288 blade
   // harmonics and the 24 Pitt-Peters states give the 312 modes faster than
   // 40 rad/s (nothing lies between 20 and 40 rad/s; the motor modes are at
-  // 14), all with Re < -10 /s (observed: -41.9 and below; the inflow modes'
+  // 14), all with Re < -10 /s (observed: -39.4 and below; the inflow modes'
   // lags are ~13 ms, and the Pitt-Peters harmonics lower the blade-mode
-  // damping of the fixed-frame copies to ~ -42 /s).
+  // damping of the fixed-frame copies to ~ -40 /s).
   int fast_modes = 0;
   for (const auto& m : bare_->modes)
     if (m.frequency > 40.0) {
@@ -822,10 +822,10 @@ TEST_F(Trv80Hover, RotorModesAreTheBladeFlapEquation) {
 
 TEST_F(Trv80Hover, QuasiStaticRotorsKeepTheBodyModes) {
   // The slowest blade modes (|lambda| ~ 82 rad/s, their fixed-frame copies
-  // now close to the Pitt-Peters inflow lag at 79 rad/s) are an order faster
+  // close to the Pitt-Peters inflow lag at 77 rad/s) are an order faster
   // than the body modes (< 7 rad/s): residualizing them (quasi-static rotors)
   // changes the body modes by O(|lambda_body| / |lambda_blade|) ~ 7 %, and less
-  // where the rotor is not involved: 5 % (observed 2.9 % on the roll
+  // where the rotor is not involved: 5 % (observed 2.8 % on the roll
   // subsidence, 0.6 % or less elsewhere). 52 states: 12 body, 8 motor,
   // 8 azimuth, 24 inflow (the inflow states are kept).
   EXPECT_EQ(qs_->states.size(), 52u);
@@ -844,8 +844,8 @@ TEST_F(Trv80Hover, OffsetHingeAddsRotorDampingOverTheDiskModel) {
   // it is larger: stronger pitch and roll subsidences. With uniform inflow
   // the difference was 13 % (pitch) and 22 % (roll); with Pitt-Peters inflow
   // on both models the first-harmonic inflow answers the hub moment and takes
-  // up part of it: observed -3.873 and -5.917 /s (blades) against -3.647 and
-  // -5.496 (disk), 6.2 % and 7.6 %. Asked: at least 3 %.
+  // up part of it: observed -3.477 and -5.170 /s (blades) against -3.318 and
+  // -4.861 (disk), 4.8 % and 6.4 %. Asked: at least 3 %.
   const auto b = BodyModes(*bare_), d = BodyModes(*dbare_);
   ASSERT_EQ(b.size(), 6u);
   ASSERT_EQ(d.size(), 6u);
@@ -859,7 +859,7 @@ TEST_F(Trv80Hover, OffsetHingeAddsRotorDampingOverTheDiskModel) {
   EXPECT_LT(subsidence(b, 0), 1.03 * subsidence(d, 0));  // roll
   EXPECT_LT(subsidence(b, 1), 1.03 * subsidence(d, 1));  // pitch
   // Heave is the rotors' thrust only: the same subsidence to 1 % (observed
-  // -0.5975 against -0.5967, 0.13 %).
+  // -0.5472 against -0.5460, 0.2 %).
   const auto heave = [](const std::vector<std::complex<double>>& m) {
     for (const auto& z : m)
       if (z.imag() == 0.0 && z.real() < -0.3 && z.real() > -1.0) return z.real();
