@@ -174,7 +174,8 @@ TEST(Trv80Collective, StepSettlesOnTheClimbTrim) {
   // last point (fine samples) for the revolution mean at the end. The heave
   // mode in the climb decays at about 0.74 1/s (measured from this run: the
   // distance to the trim fell from 1.38e-3 m/s at 9 s to 1.5e-4 at 12 s), so
-  // at 18 s about 2e-6 m/s of the 0.37 m/s change remains.
+  // at 18 s about 2e-6 m/s of the 0.49 m/s change remains (measured on the
+  // earlier 15.3 deg collective, 0.37 m/s).
   colibri::SimulationOptions so;
   so.duration = 18.0;
   so.output_interval = 0.05;
@@ -223,12 +224,12 @@ TEST(Trv80Collective, StepSettlesOnTheClimbTrim) {
     std::printf("[collective] %s: turn trim %.6f, simulated %.6f rad/s\n", m.c_str(), om_trim,
                 om[om.size() - 1]);
     // The speeds settle with the climb rate (the inflow sets the torque):
-    // dOmega/dw ~ 20 rad/s per m/s here (the 0.37 m/s climb raised them by
-    // ~6 rad/s beyond the voltage step's direct effect), so the 2e-5 m/s below
-    // is 4e-4 rad/s.
+    // dOmega/dw ~ 20 rad/s per m/s (measured on the earlier 15.3 deg
+    // collective: the 0.37 m/s climb raised the speeds by ~6 rad/s beyond the
+    // voltage step's direct effect), so the 2e-5 m/s below is 4e-4 rad/s.
     EXPECT_NEAR(om[om.size() - 1], om_trim, 4e-4) << m;
   }
-  // A collective increase climbs: +0.5 V gives 0.37 m/s.
+  // A collective increase climbs: +0.5 V gives 0.49 m/s.
   EXPECT_GT(trim_rate, 0.3);
   // Tolerance: the heave mode (0.74 1/s in the climb, measured from the run)
   // leaves ~2e-6 m/s at 18 s; the yaw-rate mode (-0.84 1/s) less; IDA at
@@ -320,14 +321,14 @@ TEST(Trv80Collective, RotorSpeedFollowsTheMotorPole) {
                 "rise %.3f rad/s; %.2f s wall\n",
                 m.c_str(), tau_nl, tau_li, nl[ns - 1], t_sim);
     // Time marching and the linear model give the same fitted time constant:
-    // the response is 1.1 % of the speed, so the nonlinearity moves tau by
+    // the response is 1.4 % of the speed, so the nonlinearity moves tau by
     // about that fraction of itself at most; 0.5 % (observed 0.07-0.1 %).
     EXPECT_NEAR(tau_nl, tau_li, 0.005 * tau_li) << m;
     // And it is the motor pole: inside the span of the linear model's motor
-    // time constants (69.4-72.4 ms; the collective step excites the lower-
+    // time constants (67.6-71.0 ms; the collective step excites the lower-
     // and upper-rotor modes together, and the single-exponential fit with a
     // drift blends them and the slower heave coupling), widened by 2 %
-    // (observed 72.7 ms for motor1: 0.4 % beyond the slowest pole).
+    // (observed 71.35 ms for motor1: 0.5 % beyond the slowest pole).
     EXPECT_GT(tau_nl, 0.98 * (-1.0 / motor.front())) << m;
     EXPECT_LT(tau_nl, 1.02 * (-1.0 / motor.back())) << m;
   }
