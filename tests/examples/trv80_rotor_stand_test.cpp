@@ -142,7 +142,8 @@ TEST_F(Trv80BladeStand, TrimAt2500RpmSolvesTheVoltage) {
   EXPECT_NEAR(State(*blades_, op, "rotor1.torque"), h.loads.torque, 5e-4 * h.loads.torque);
   EXPECT_NEAR(v, MotorVoltage(kOmega, h.loads.torque), 3e-4);
   // A hinged blade cones on the stand: the steady flap equation
-  // (blade_element_rotor.hpp), beta0 = M_a / (I_beta nu^2 Omega^2) to
+  // (blade_element_rotor.hpp), beta0 = (M_a - S_beta g) / (I_beta nu^2 Omega^2)
+  // (S_beta g: the blade's weight, which the rotor owns; 2.5 % here) to
   // (2/3) beta^2 = 1.6e-4, with the independent model's thrust moment about
   // the hinge (5e-4): 1e-3.
   const auto* rotor = dynamic_cast<const colibri::BladeElementRotor*>(blades_->FindBlock("rotor1"));
@@ -150,7 +151,8 @@ TEST_F(Trv80BladeStand, TrimAt2500RpmSolvesTheVoltage) {
   const double ib = rotor->flap_inertia();
   const double nu2 = 1 + kE * kR * rotor->flap_moment() / ib +
                      rotor->config().flap_stiffness / (ib * kOmega * kOmega);
-  const double beta = h.loads.flap_moment / (ib * nu2 * kOmega * kOmega);
+  const double beta =
+      (h.loads.flap_moment - rotor->flap_moment() * 9.80665) / (ib * nu2 * kOmega * kOmega);
   EXPECT_GT(beta, 0.0);
   EXPECT_NEAR(Out(*blades_, op, "rotor1.beta0"), beta, 1e-3 * beta);
 }

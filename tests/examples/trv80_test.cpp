@@ -598,8 +598,9 @@ TEST_F(Trv80Hover, ConingAboutTheOffsetHingeIsTheMomentBalance) {
   }
   // The blade model's coning itself, from its steady flap equation
   // (blade_element_rotor.hpp; beta_dot = 0, body still):
-  // Omega^2 sin beta (eR S_beta + I_beta cos beta) + K_beta beta = M_a, i.e.
-  // beta0 = M_a / (I_beta nu^2 Omega^2) to (2/3) beta^2 ~ 6e-5, with M_a the
+  // Omega^2 sin beta (eR S_beta + I_beta cos beta) + K_beta beta + S_beta g
+  // = M_a (the blade's weight, which the rotor owns), i.e.
+  // beta0 = (M_a - S_beta g) / (I_beta nu^2 Omega^2) to (2/3) beta^2 ~ 6e-5, with M_a the
   // thrust moment about the hinge of the independent hover model at its own
   // speed and inflow (tests/support/hover_bemt.hpp: its 5e-4 on the loads and
   // 2e-4 on Omega^2); 1e-3.
@@ -610,7 +611,7 @@ TEST_F(Trv80Hover, ConingAboutTheOffsetHingeIsTheMomentBalance) {
             .flap_moment;
     const double nu2 =
         1 + kE * kR * rotor.flap_moment() / ib + rotor.config().flap_stiffness / (ib * om * om);
-    const double beta = ma / (ib * nu2 * om * om);
+    const double beta = (ma - rotor.flap_moment() * 9.80665) / (ib * nu2 * om * om);
     EXPECT_NEAR(Y(Rotor(k) + ".beta0"), beta, 1e-3 * beta) << Rotor(k);
   }
 }
@@ -714,7 +715,9 @@ TEST_F(Trv80Hover, HeaveDampingIsTheCoaxialBladeElementMomentumValue) {
     if (n.find(".v0") != std::string::npos || n.find(".v1") != std::string::npos)
       inflow.push_back(static_cast<int>(i));
   }
-  ASSERT_EQ(inflow.size(), 24u);
+  // 8 rotors x 3 Pitt-Peters states, each as 2H + 1 = 9 harmonics of its own
+  // rotor's azimuth (H = 4, periodic.hpp): 216.
+  ASSERT_EQ(inflow.size(), 216u);
   const int w = Row(*qs_, "body.w");
   const long ni = static_cast<long>(inflow.size());
   Eigen::MatrixXd aii(ni, ni);
@@ -738,8 +741,8 @@ TEST_F(Trv80Hover, BareAirframeHasTheClassicHoverModes) {
   for (const auto& mode : bare_->modes)
     if (mode.eigenvalue.real() > 1e-7 && mode.eigenvalue.imag() > 0.0) ++unstable_pairs;
   EXPECT_EQ(unstable_pairs, 2) << "one hover oscillation in pitch, one in roll";
-  EXPECT_EQ(bare_->states.size(), 340u)
-      << "12 body, 8 motor, 8 azimuth, 8 x 3 inflow, 8 x 2 x 2 x 9 harmonics";
+  EXPECT_EQ(bare_->states.size(), 532u)
+      << "12 body, 8 motor, 8 azimuth, 8 x 3 x 9 inflow harmonics, 8 x 2 x 2 x 9 blade harmonics";
   // The oscillations are the classic hover cubic (Padfield, Helicopter Flight
   // Dynamics, 2nd ed., section 4.4: the roots of det(sI - A3) with A3 the
   // (u, q, theta) block, X_u, X_q, -g, M_u, M_q, and likewise (v, p, phi) in
@@ -765,7 +768,7 @@ TEST_F(Trv80Hover, BareAirframeHasTheClassicHoverModes) {
     if (n.rfind("body.", 0) == 0 || neutral) continue;
     fast.push_back(static_cast<int>(i));
   }
-  ASSERT_EQ(fast.size(), 32u);  // 8 motor speeds, 24 inflow states
+  ASSERT_EQ(fast.size(), 224u);  // 8 motor speeds, 8 x 3 x 9 inflow harmonics
   const auto block = [&](const std::vector<int>& r, const std::vector<int>& c) {
     Eigen::MatrixXd b(static_cast<long>(r.size()), static_cast<long>(c.size()));
     for (size_t i = 0; i < r.size(); ++i)
@@ -853,9 +856,9 @@ TEST_F(Trv80Hover, QuasiStaticRotorsKeepTheBodyModes) {
   // than the body modes (< 7 rad/s): residualizing them (quasi-static rotors)
   // changes the body modes by O(|lambda_body| / |lambda_blade|) ~ 7 %, and less
   // where the rotor is not involved: 5 % (observed 2.8 % on the roll
-  // subsidence, 0.6 % or less elsewhere). 52 states: 12 body, 8 motor,
-  // 8 azimuth, 24 inflow (the inflow states are kept).
-  EXPECT_EQ(qs_->states.size(), 52u);
+  // subsidence, 0.6 % or less elsewhere). 244 states: 12 body, 8 motor,
+  // 8 azimuth, 8 x 3 x 9 inflow harmonics (the inflow states are kept).
+  EXPECT_EQ(qs_->states.size(), 244u);
   const auto full = BodyModes(*bare_), qs = BodyModes(*qs_);
   ASSERT_EQ(full.size(), qs.size());
   ASSERT_EQ(full.size(), 6u);  // yaw, heave, pitch and roll oscillations, 2 subsidences
