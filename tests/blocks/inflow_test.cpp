@@ -754,11 +754,16 @@ TEST(BladeElementPittPeters, AgreesWithTheDiskRotorInForwardFlight) {
   // more): the disk's 24 azimuths and the trim's 24 samples × 4 blades
   // integrate them exactly, so both solve the same equations: agreement to
   // the trim tolerance (1e-11 on rows scaled by 0.01: 1e-12 relative on C_T
-  // ~ 5e-3; states to 1e-9 m/s).
+  // ~ 5e-3; states to 1e-9 m/s) — provided the blade rotor's inflow, which
+  // the periodic trim expands in harmonics of ψ, is constant: the four blades
+  // force it only at 4/rev multiples, so with H = 3 harmonics its harmonics
+  // 1-3 vanish and it is the disk's constant inflow.
   const Eigen::Vector3d wind(-30.0, 0.0, -1.0);
   auto be = StandWith<BladeElementRotorConfig>({ForwardBladeRotor(InflowModel::kPittPeters)}, wind);
   auto dk = StandWith<DiskRotorConfig>({ForwardDiskRotor(InflowModel::kPittPeters)}, wind);
-  const colibri::TrimResult bt = colibri::Trim(*be, StandTrimSpec());
+  colibri::TrimSpec h3 = StandTrimSpec();
+  h3.periodic.harmonics = 3;
+  const colibri::TrimResult bt = colibri::Trim(*be, h3);
   const colibri::OperatingPoint b = bt.op;
   const colibri::OperatingPoint d = colibri::Trim(*dk, StandTrimSpec()).op;
   // The blade rotor's inflow is expanded in harmonics of ψ: its mean is the
@@ -776,6 +781,17 @@ TEST(BladeElementPittPeters, AgreesWithTheDiskRotorInForwardFlight) {
   // Not a trivial case: a fore–aft gradient (Coleman) of metres per second.
   EXPECT_GT(std::abs(d.x[dk->StateIndex("rotor.v1c")]), 1.0);
   EXPECT_GT(std::abs(d.x[dk->StateIndex("rotor.v1s")]), 0.05);
+  // At the default H = 4 the inflow carries its 4/rev ripple (half-amplitude
+  // ε ≈ 3e-5 m/s, measured below in time marching), whose products with the
+  // blade loads' 4/rev sensitivities shift the means away from the disk's by
+  // ε times their relative 4/rev content, which is below 1: bound 3e-5 m/s,
+  // the ripple itself (measured shifts 1.4e-9 to 1.7e-8 m/s).
+  const colibri::TrimResult b4 = colibri::Trim(*be, StandTrimSpec());
+  for (const char* n : {"rotor.v0", "rotor.v1c", "rotor.v1s"})
+    for (size_t k = 0; k < b4.unknown_names.size(); ++k)
+      if (b4.unknown_names[k] == std::string(n) + ".h0") {
+        EXPECT_NEAR(b4.unknowns[static_cast<long>(k)], d.x[dk->StateIndex(n)], 3e-5) << n;
+      }
 
   // Marching the blade rotor from its trim: the inflow states ripple at 4/rev
   // about the trim, the Pitt–Peters lag filtering the instantaneous blade
