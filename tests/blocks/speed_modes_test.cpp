@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "colibri/colibri.hpp"
+#include "support/speed_lag.hpp"
 #include "support/matchers.hpp"
 
 namespace {
@@ -16,31 +17,7 @@ namespace {
 using colibri::RotationSense;
 using colibri::SpeedSource;
 
-// τ Ω̇ = Ω_cmd − Ω, with Ω_cmd an input; owns "<name>.omega" (differential).
-class SpeedLag final : public colibri::Block {
- public:
-  SpeedLag(const std::string& name, std::string command, double tau, double omega0)
-      : Block(name), tau_(tau) {
-    colibri::StateSpec s;
-    s.name = name + ".omega";
-    s.unit = "rad/s";
-    s.initial = omega0;
-    s.scale = omega0;
-    s.residual_scale = omega0;
-    DeclareState(s);
-    DeclareRef(std::move(command));
-  }
-  std::string type_name() const override { return "SpeedLag"; }
-  template <typename T>
-  void Residual(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* r) const {
-    r[0] = tau_ * in.xdot(0) - (in.ref(0) - in.x(0));
-  }
-  template <typename T>
-  void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>&, T*) const {}
-  COLIBRI_AUTODIFF_BLOCK()
-  double tau_;
-};
-COLIBRI_DEFINE_AUTODIFF_BLOCK(SpeedLag)
+using colibri::testing::SpeedLag;  // support/speed_lag.hpp
 
 colibri::DiskRotorConfig Rotor(const std::string& name, double y, SpeedSource speed) {
   colibri::DiskRotorConfig c;

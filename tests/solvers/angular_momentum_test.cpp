@@ -18,6 +18,7 @@
 #include <string>
 
 #include "colibri/colibri.hpp"
+#include "support/speed_lag.hpp"
 
 namespace {
 
@@ -32,30 +33,7 @@ constexpr double kOmega = 620.0;      // rad/s, nominal speed
 constexpr double kPerUnit = 50.0;     // rad/s of speed per unit of pedal
 constexpr double kTauMotor = 0.03;    // s, the test propulsion block's lag
 
-// τ Ω̇ = Ω_c − Ω with Ω_c an input: a minimal propulsion state (speed mode
-// `state`), written against the public Block API.
-class SpeedLag final : public colibri::Block {
- public:
-  SpeedLag(const std::string& name, std::string command) : Block(name) {
-    colibri::StateSpec s;
-    s.name = name + ".omega";
-    s.unit = "rad/s";
-    s.initial = kOmega;
-    s.scale = kOmega;
-    s.residual_scale = kOmega;
-    DeclareState(s);
-    DeclareRef(std::move(command));
-  }
-  std::string type_name() const override { return "SpeedLag"; }
-  template <typename T>
-  void Residual(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* r) const {
-    r[0] = kTauMotor * in.xdot(0) - (in.ref(0) - in.x(0));
-  }
-  template <typename T>
-  void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>&, T*) const {}
-  COLIBRI_AUTODIFF_BLOCK()
-};
-COLIBRI_DEFINE_AUTODIFF_BLOCK(SpeedLag)
+using colibri::testing::SpeedLag;  // support/speed_lag.hpp
 
 // Four level rotors (two ccw, two cw) on a free body, with zero pitch and zero
 // profile drag: at zero pitch and no inflow U_P = 0, so lift and hence the
@@ -103,7 +81,7 @@ std::unique_ptr<Aircraft> Build(bool state_mode) {
     const std::string eff = state_mode ? motor + ".command" : c.name + ".omega";
     mix.effectors.push_back({eff, "rad/s", 150.0, 1200.0});
     mix.k(i, 0) = r.sense == RotationSense::kCcw ? kPerUnit : -kPerUnit;
-    if (state_mode) ac->Add(std::make_unique<SpeedLag>(motor, eff));
+    if (state_mode) ac->Add(std::make_unique<SpeedLag>(motor, eff, kTauMotor, kOmega));
   }
   ac->AddInput({"ped", "-", 0.0, "pedal"});
   ac->Add(std::make_unique<colibri::Mixer>(mix));
