@@ -806,48 +806,133 @@ TEST_F(Trv80Hover, BareAirframeHasTheClassicHoverModes) {
   }
 }
 
-TEST_F(Trv80Hover, RotorModesAreTheBladeFlapEquation) {
-  // A blade flapping in hover about its offset hinge (small angles, body still,
-  // blade_element_rotor.hpp): beta'' + (gamma/2) J Omega beta' + nu^2 Omega^2
-  // beta = 0 with J = int_{x0}^{1} r (r - e)^2 dr (the flap damping moment of
-  // dF_n = -1/2 rho c a U_T U_P, U_P = beta' (r - e) R, about the hinge). For a
-  // two-bladed rotor the differential (teetering) mode changes no thrust, so
-  // the inflow does not touch it: lambda = -(gamma/4) J Omega
-  // +- i sqrt(nu^2 Omega^2 - ((gamma/4) J Omega)^2). The harmonic model carries
-  // it (and its copies + n i Omega). Tolerances: the closed form drops the
-  // inflow angle and the drag in dF_n/dU_P (phi alpha, c_d/a: ~0.5 %), so 1.5 %
-  // on the real part; the frequency is nu Omega to (1 - zeta^2) terms that
-  // the formula keeps: 0.3 %.
-  const colibri::BladeElementRotor& rotor = BladeRotor(*ac_, 1);
-  const double om = X("motor1.omega"), ib = rotor.flap_inertia();
-  const double gamma = kRho * kA * kChord * std::pow(kR, 4) / ib;
-  const auto prim = [](double r) { return r * r * r * r / 4 - 2 * kE * r * r * r / 3 + kE * kE * r * r / 2; };
-  const double j = prim(1.0) - prim(kX0);
-  const double nu2 =
-      1 + kE * kR * rotor.flap_moment() / ib + rotor.config().flap_stiffness / (ib * om * om);
-  const double re = -gamma / 4 * j * om;
-  const double im = std::sqrt(nu2 * om * om - re * re);
+// The flap-mode constants of the TRV-80 blade about its offset hinge
+// (blade_element_rotor.hpp; U_P = beta' (r - e) R + v, U_T = Omega r R):
+// J = int_{x0}^{1} r (r - e)^2 dr (flap damping about the hinge),
+// K = int r^2 (r - e) dr (hinge moment of an inflow r v_1, and first moment of
+// the lift of a flap rate), P = int r^3 dr (first moment of the lift of r v_1).
+double FlapJ() {
+  const auto f = [](double r) { return r * r * r * r / 4 - 2 * kE * r * r * r / 3 + kE * kE * r * r / 2; };
+  return f(1.0) - f(kX0);
+}
+double FlapK() {
+  const auto f = [](double r) { return r * r * r * r / 4 - kE * r * r * r / 3; };
+  return f(1.0) - f(kX0);
+}
+double FlapP() { return (1.0 - kX0 * kX0 * kX0 * kX0) / 4; }
+double Nu2(const colibri::BladeElementRotor& rotor, double om) {
+  const double ib = rotor.flap_inertia();
+  return 1 + kE * kR * rotor.flap_moment() / ib + rotor.config().flap_stiffness / (ib * om * om);
+}
+// The eigenvalue of the list nearest to z.
+std::complex<double> Nearest(const colibri::LinearModel& lm, std::complex<double> z) {
   double best = 1e300;
   std::complex<double> found;
-  for (const auto& m : bare_->modes) {
-    const double d = std::abs(m.eigenvalue - std::complex<double>(re, im));
-    if (d < best) best = d, found = m.eigenvalue;
+  for (const auto& m : lm.modes)
+    if (std::abs(m.eigenvalue - z) < best) best = std::abs(m.eigenvalue - z), found = m.eigenvalue;
+  return found;
+}
+
+TEST_F(Trv80Hover, RotorModesAreTheBladeFlapEquation) {
+  // A blade flapping in hover about its offset hinge (small angles, body still,
+  // blade_element_rotor.hpp): I_beta beta'' + I_beta nu^2 Omega^2 beta =
+  // -(1/2) rho c a Omega R^4 (J beta' + K v/R) from dF_n = -1/2 rho c a U_T U_P,
+  // with v the inflow perturbation along the blade (r v at station r).
+  // Two-bladed rotor: the differential (teetering) mode beta_1 = -beta_2
+  // changes no thrust, so v0 does not touch it. Tolerances (both checks): the
+  // closed forms drop the inflow angle and the drag in dF_n/dU_P (phi alpha,
+  // c_d/a: ~0.5 %), so 1.5 % on the real part; the frequency is nu Omega to
+  // (1 - zeta^2) terms that they keep: 0.3 %. (The body, ~10^3 times the
+  // blades' flap inertia, hardly moves at these frequencies.)
+  const colibri::BladeElementRotor& rotor = BladeRotor(*ac_, 1);
+  const double ib = rotor.flap_inertia();
+  const double gamma = kRho * kA * kChord * std::pow(kR, 4) / ib;
+  const double j = FlapJ(), kk = FlapK(), pp = FlapP();
+  const double m1 = colibri::inflow::kApparentMass1;
+
+  // (1) Where the closed form's premise holds: the same aircraft with uniform
+  // inflow (no inflow harmonic at all), v = 0: lambda = -(gamma/4) J Omega
+  // +- i sqrt(nu^2 Omega^2 - ((gamma/4) J Omega)^2). The harmonic model carries
+  // it (and its copies + n i Omega).
+  {
+    colibri::AircraftDescription d = colibri::ParseAircraftFile(kUrdf);
+    for (auto& r : d.rotors) r.config.inflow.model = colibri::InflowModel::kUniform;
+    const auto ac = colibri::BuildAircraft(d);
+    const colibri::TrimResult t = colibri::Trim(*ac, colibri::TrimSpec{});
+    colibri::LinearizeOptions lo;
+    lo.bare_airframe = true;
+    const colibri::LinearModel lm = colibri::Linearize(*ac, t.op, lo);
+    const double om = t.op.x[ac->StateIndex("motor1.omega")];
+    const double re = -gamma / 4 * j * om;
+    const double im = std::sqrt(Nu2(rotor, om) * om * om - re * re);
+    const std::complex<double> found = Nearest(lm, {re, im});
+    std::printf("[modes] uniform inflow: teetering %.3f%+.3fi, closed form %.3f%+.3fi\n",
+                found.real(), found.imag(), re, im);
+    EXPECT_NEAR(found.real(), re, 0.015 * std::abs(re)) << found;
+    EXPECT_NEAR(found.imag(), im, 0.003 * im) << found;
   }
-  EXPECT_NEAR(found.real(), re, 0.015 * std::abs(re)) << found;
-  EXPECT_NEAR(found.imag(), im, 0.003 * im) << found;
+
+  // (2) Pitt-Peters (the example): the tilted disc of the teetering mode has a
+  // hub moment, and the first-harmonic inflow answers it. With W = (v1c + i
+  // v1s) e^{-i psi} the inflow in the rotating frame (blade 1 feels r Re W,
+  // blade 2 -r Re W), the forcing C_1c + i C_1s = sum_k int r e^{i psi_k} dF_k
+  // / (rho pi R^3 (Omega R)^2) = -(c a / (pi Omega R^2)) e^{i psi} (K R beta' +
+  // P Re W) (inflow.hpp's C_1c, C_1s) and the harmonic rows of (PP) in hover,
+  // (M_1/Omega) dv_h/dt + (V/2) v_h = Omega R C_h with V = lambda + lambda_0
+  // (lambda = lambda_0 + lambda_int), become time-invariant (isotropic M and L
+  // in hover, the moment always along the blade):
+  //   dW/dt = -(i Omega + Omega V / (2 M_1)) W - (Omega c a / (pi M_1)) (K beta' + P Re W / R),
+  //   beta'' = -nu^2 Omega^2 beta - (gamma/2) Omega (J beta' + K Re W / R),
+  // four real states (beta, beta', Re W, Im W). The inflow poles sit at
+  // -Omega V / (2 M_1) +- i Omega in the rotating frame, near the flap mode's
+  // nu Omega: the coupling moves the mode well beyond the tolerances (checked).
+  // The root nearest the uncoupled one is the flap mode (observed -39.6 +
+  // 499.0i on each lower rotor, against -83.2 + 506.3i uncoupled); the other
+  // root is the inflow mode (-359 + 386i; the model's -357.5 + 386.8i). The
+  // -79.3 + 500.1i the averaged-inflow test used to find is not this mode.
+  const double om = X("motor1.omega");
+  const double lam0 = X("rotor1.v0") / (om * kR);
+  const double lam = lam0 + Delta(1) * X("rotor2.v0") / (om * kR);
+  const double vm = lam + lam0;
+  Eigen::Matrix4d a4 = Eigen::Matrix4d::Zero();
+  const double g4 = om * kChord * kA / (kPi * m1);
+  a4(0, 1) = 1.0;
+  a4(1, 0) = -Nu2(rotor, om) * om * om;
+  a4(1, 1) = -gamma / 2 * j * om;
+  a4(1, 2) = -gamma / 2 * om * kk / kR;
+  a4(2, 1) = -g4 * kk;
+  a4(2, 2) = -om * vm / (2 * m1) - g4 * pp / kR;
+  a4(2, 3) = om;
+  a4(3, 2) = -om;
+  a4(3, 3) = -om * vm / (2 * m1);
+  const Eigen::Vector4cd ev = Eigen::EigenSolver<Eigen::Matrix4d>(a4).eigenvalues();
+  const double re0 = -gamma / 4 * j * om;
+  const std::complex<double> closed(re0, std::sqrt(Nu2(rotor, om) * om * om - re0 * re0));
+  std::complex<double> red = ev[0];
+  for (int i = 1; i < 4; ++i)
+    if (std::abs(ev[i] - closed) < std::abs(red - closed)) red = ev[i];
+  const std::complex<double> found = Nearest(*bare_, red);
+  std::printf("[modes] Pitt-Peters: teetering %.3f%+.3fi, reduced model %.3f%+.3fi (its roots "
+              "%.3f%+.3fi, %.3f%+.3fi), without the inflow %.3f%+.3fi\n",
+              found.real(), found.imag(), red.real(), red.imag(), ev[0].real(), ev[0].imag(),
+              ev[2].real(), ev[2].imag(), closed.real(), closed.imag());
+  EXPECT_GT(std::abs(red.imag() - closed.imag()), 0.003 * closed.imag());  // the coupling matters
+  EXPECT_NEAR(found.real(), red.real(), 0.015 * std::abs(red.real())) << found;
+  EXPECT_NEAR(found.imag(), red.imag(), 0.003 * red.imag()) << found;
+
   // Every rotor and inflow mode is stable and well damped: the 288 blade
-  // harmonics and the 24 Pitt-Peters states give the 312 modes faster than
+  // harmonics (8 rotors x 2 blades x 2 states x 9) and the 216 Pitt-Peters
+  // harmonics (8 rotors x 3 states x 9) give the 504 modes faster than
   // 40 rad/s (nothing lies between 20 and 40 rad/s; the motor modes are at
-  // 14), all with Re < -10 /s (observed: -39.4 and below; the inflow modes'
-  // lags are ~13 ms, and the Pitt-Peters harmonics lower the blade-mode
-  // damping of the fixed-frame copies to ~ -40 /s).
+  // 14), all with Re < -10 /s (the slowest, the fixed-frame copies, ~ -38 /s;
+  // the inflow modes' lags are ~13 ms).
   int fast_modes = 0;
   for (const auto& m : bare_->modes)
     if (m.frequency > 40.0) {
       ++fast_modes;
       EXPECT_LT(m.eigenvalue.real(), -10.0) << m.eigenvalue;
     }
-  EXPECT_EQ(fast_modes, 312);
+  EXPECT_EQ(fast_modes, 504);
 }
 
 TEST_F(Trv80Hover, QuasiStaticRotorsKeepTheBodyModes) {
@@ -900,14 +985,27 @@ TEST_F(Trv80Hover, OffsetHingeAddsRotorDampingOverTheDiskModel) {
 
 TEST(Trv80CentralHinge, BladeModelWithTheDiskHingeHasTheDiskBodyModes) {
   // The blade model given the disk model's flap (central hinge, K_beta = 95 N
-  // m/rad, the same I_beta: blade mass 3 I_beta / R^2 = 32.4 g) must have the
-  // disk model's body modes: the two then differ only in the dynamic
-  // (two-bladed, periodic) against quasi-steady flapping and in quadrature.
-  // Observed: within 2.4 % (roll subsidence -5.485 against -5.355); 4 %.
+  // m/rad, the same I_beta = 0.0012325) must have the disk model's body modes:
+  // the two then differ only in the dynamic (two-bladed, periodic) against
+  // quasi-steady flapping and in quadrature. The blade rotor owns its blades'
+  // mass (blade_element_rotor.hpp), which the disk aircraft keeps in its
+  // links (2 x 40 g a rotor): the blades keep their 40 g and S_beta (0.040 x
+  // 0.9 R / 2) and are given I_beta explicitly, so both aircraft weigh 27.99
+  // kg with the same blade mass at the hubs. (A uniform blade of that I_beta,
+  // 3 I_beta / R^2 = 32.4 g, made the aircraft 0.12 kg lighter and its roll
+  // inertia 1.5 % smaller.) Left: the blades' polar inertia, I_beta here
+  // against the links' 0.001689 (8 x 2 x 0.00046 = 0.007 kg m^2, < 0.3 % of
+  // any axis). Observed with uniform inflow on both: within 2.6 % (roll
+  // subsidence); 4 %. OPEN (fails): with Pitt-Peters on both (this test) the
+  // yaw subsidence differs 5.6 % (-0.1125 against -0.1066) and the roll one
+  // 4.3 % (-5.071 against -4.861): the blade model's inflow harmonics (in
+  // its azimuth) against the disk model's fixed-frame states; not yet derived.
   colibri::AircraftDescription d = colibri::ParseAircraftFile(kUrdf);
   for (auto& r : d.rotors) {
     r.blades.hinge_offset = 0.0;
-    r.blades.blade_mass = 3 * 0.0012325 / (kR * kR);
+    r.blades.blade_mass = 0.040;
+    r.blades.flap_moment = 0.040 * 0.9 * kR / 2;
+    r.config.flap_inertia = 0.0012325;  // BuildAircraft takes I_beta from the shared fields
     r.config.flap_stiffness = 95.0;
   }
   const auto ac = colibri::BuildAircraft(d);
