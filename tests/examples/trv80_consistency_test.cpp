@@ -352,10 +352,11 @@ const std::vector<std::string> kCompared = {"body.p", "body.q", "body.r", "body.
                                             "body.theta", "body.psi", "body.v", "body.u"};
 
 // The zero-input run (the trim's orbit marched in time), revolution means of
-// the compared states: the doublet runs are measured from it, which removes
-// the start-up transient of the constant-state trim (the body states and
-// inflow states are held constant by the trim, while the two-bladed rotors'
-// 2/rev loads make them ripple; the means settle within a few revolutions).
+// the compared states: the doublet runs are measured from it. In this hover
+// the orbit is axisymmetric and has no ripple (measured over 0.6-1.2 s:
+// motor speeds constant to the last digit, body.r within 1e-16 rad/s), so the
+// subtraction removes only integration round-off; it is kept for trims with
+// an edgewise flow, whose 2/rev loads make the body and motor states ripple.
 const Eigen::MatrixXd& BaseRun(const Fixture& f) {
   static std::map<const Fixture*, Eigen::MatrixXd> cache;
   auto it = cache.find(&f);
@@ -450,6 +451,35 @@ TEST_P(Trv80Doublet, ErrorFallsFourfoldWhenTheAmplitudeIsHalved) {
   // (second order, as linearization predicts). [3.3, 4.7] rejects first (2)
   // and third (8) order; the a^3 term and the integration error (rtol 1e-8
   // against errors >= 5e-6) move the ratio by a few per cent.
+  //
+  // KNOWN DISCREPANCY (diagnosed on the doublet branch; this check fails for
+  // all three channels, and the cause is in the model, not the measurement):
+  //  - Not the measurement: rtol = atol = 1e-10 moves the ped error by 1e-4
+  //    of itself, a 3 deg azimuth step by less, and a revolution mean whose
+  //    windows follow each rotor's own azimuth (rotorN.psi advancing by 2 pi,
+  //    cascaded over the eight rotors) by 0.2 % (the hover orbit has no
+  //    ripple to leak).
+  //  - ped: the error is even in the amplitude and proportional to |a|
+  //    (the signed errors of the +-0.1 doublets have the same sign and
+  //    maxima within 4 % of each other; 7.0e-4, 7.1e-4, 7.4e-4, 8.2e-4 of the
+  //    peak at a = 0.1, 0.2, 0.4, 0.8), i.e. the nonlinear model is not
+  //    differentiable at the trim. The source is the coaxial wake overlap
+  //    (inflow::WakeOverlap): f = 1 - (2/pi) s |mu|/|lambda| near hover, and
+  //    a yaw rate gives each off-centre rotor an edgewise |mu| ~ |r|, so the
+  //    lower and upper rotors' interference, and the yaw torque balance, move
+  //    in proportion to |r| whatever its sign; the linear model takes the Jet
+  //    derivative at mu = 0, which is 0. With f held at 1 (a local patch of
+  //    inflow.hpp for the experiment, not committed) the ped error falls to
+  //    2.9e-5 of the peak at 0.4 and the ratios become 3.86, 3.58, 3.58
+  //    (0.8/0.4, 0.4/0.2, 0.2/0.1): second order. No amplitude within the
+  //    voltage range lets the a^2 term dominate the |a| one at hover.
+  //  - lat, lon: the error is odd in the amplitude (even part below 2e-7 of
+  //    the peak: the airframe's mirror symmetry makes p, q odd in lat, lon),
+  //    so there is no second-order term in the commanded rate to find. What
+  //    is left is a first-order floor c1 a (1.1e-4 of the peak for lat, 1.25e-4
+  //    for lon, flat with H: FirstOrderErrorFallsAsTheHarmonicsRise) and the
+  //    cubic term (1.5e-4, 1.9e-4 of the peak at 0.4), whose mix gives the
+  //    ratios between 2 and 8 (from +-0.2, +-0.4 doublets).
   EXPECT_GT(d1.error / d2.error, 3.3);
   EXPECT_LT(d1.error / d2.error, 4.7);
   // ... and small: below 1e-3 of the peak at these amplitudes (lat, lon
@@ -466,7 +496,8 @@ TEST_P(Trv80Doublet, FirstOrderErrorFallsAsTheHarmonicsRise) {
   const DoubletCase dc = GetParam();
   if (dc.inflow_share == 0.0)
     GTEST_SKIP() << dc.channel << ": no bound; its first-order floor is not the inflow's "
-                 << "(9.3e-4 of the peak with averaged inflow, 8.1e-4 with the harmonics)";
+                 << "(9.3e-4 of the peak with averaged inflow, 8.1e-4 with the harmonics) but "
+                 << "the coaxial wake overlap's |mu| kink at hover (ErrorFallsFourfold...)";
   std::vector<double> rel;
   const std::vector<int> hs = {1, 2, 4, 6};
   for (const int h : hs) {
