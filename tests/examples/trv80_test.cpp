@@ -1009,10 +1009,17 @@ TEST(Trv80CentralHinge, BladeModelWithTheDiskHingeHasTheDiskBodyModes) {
     r.config.flap_stiffness = 95.0;
   }
   const auto ac = colibri::BuildAircraft(d);
-  const colibri::TrimResult t = colibri::Trim(*ac, colibri::TrimSpec{});
+  // H = 1: the blade model's content restricted to the disk model's — first-
+  // harmonic flapping and inflow with its mean (a two-bladed rotor's inflow
+  // has no 1/rev forcing in hover) — so that the premise holds.
+  colibri::TrimSpec ts;
+  ts.periodic.harmonics = 1;
+  const colibri::TrimResult t = colibri::Trim(*ac, ts);
   colibri::LinearizeOptions lo;
   lo.bare_airframe = true;
-  const colibri::LinearModel lm = colibri::Linearize(*ac, t.op, lo);
+  colibri::LinearizeOptions lo1 = lo;
+  lo1.periodic.harmonics = 1;
+  const colibri::LinearModel lm = colibri::Linearize(*ac, t.op, lo1);
   const auto disk = colibri::LoadAircraft(kDiskUrdf);
   const colibri::TrimResult td = colibri::Trim(*disk, colibri::TrimSpec{});
   const colibri::LinearModel ld = colibri::Linearize(*disk, td.op, lo);

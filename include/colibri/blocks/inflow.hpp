@@ -105,9 +105,16 @@
 ///     (flux 2πψ of a vortex ring through a coaxial circle of its own radius;
 ///     Lamb, Hydrodynamics, §161). δ_ul(0) = 1 (coplanar), δ_ul → 0 far apart.
 ///   - f = the overlap fraction of the partner's wake in forward flight: the
-///     wake, skewed by χ, is displaced by d = s tan χ = s μ/|λ| at the other
+///     wake, skewed by χ, is displaced by d₀ = s tan χ = s μ/|λ| at the other
 ///     disk; f = (2/π)(acos(d/2) − (d/2)√(1 − d²/4)) for d < 2 (two unit circles
-///     d apart), 0 beyond. f = 1 in hover and axial flight.
+///     d apart), 0 beyond. f = 1 in hover and axial flight. Two sharp circles
+///     overlap with a kink at d₀ = 0 (f = 1 − (2/π)|d₀|), which a linear model
+///     about hover cannot carry (an edgewise speed of either sign lowers f:
+///     a yaw rate then shifts the pair's torque balance in proportion to |r|).
+///     A real wake's edge is not sharp (tip-vortex cores and mixing of a few
+///     per cent of R), so the displacement is taken smooth on that scale,
+///     d = d₀²/√(d₀² + ε²), ε = 0.02 (2 % of R): d = d₀ (1 − O(ε²/d₀²)) beyond
+///     a few ε (0.2 % at d₀ = 0.32, μ = 0.1 on the TRV-80), d ≈ d₀²/ε below.
 /// Checks (tests/validation/coaxial_test.cpp): coplanar (s = 0, δ = 1 both ways)
 /// the pair is one disk carrying 2T, κ_int = √2; far apart (δ_ul = 0, δ_lu = 1)
 /// at equal thrust, C_T = 2x(x + u) on the lower rotor gives x = 0.618 u and the
@@ -244,18 +251,19 @@ double UpstreamFluxFraction(double spacing);
 double CoaxialCoefficient(const CoaxialConfig& c);
 
 /// Forward-flight overlap fraction f of the partner's wake (file comment):
-/// d = s μ/|λ| with this rotor's μ and λ = λ_c + its own λ0 (the rotors pass
-/// that; the interference is left out to avoid a circular definition).
-/// f falls linearly in d near hover (df/dd = −2/π), so the floor under μ² is
-/// 1e-24 here (μ ≥ 1e-12: f = 1 − O(1e-11) in hover), not kFloor2, which
-/// would make f = 1 − 0.64 s·1e-6/|λ| ≈ 1 − 5e-6 in hover.
+/// d₀ = s μ/|λ| with this rotor's μ and λ = λ_c + its own λ0 (the rotors pass
+/// that; the interference is left out to avoid a circular definition), made
+/// smooth at hover on the wake edge's scale, d = d₀²/√(d₀² + ε²), ε = 0.02:
+/// f = 1 − (2/π) d₀²/ε + ... near hover, C∞ in μ_x, μ_y (no floor needed).
+constexpr double kWakeEdge = 0.02;
 template <typename T>
 T WakeOverlap(double spacing, const DiskFlow<T>& f, const T& lambda) {
   using std::acos;
   using std::sqrt;
   if (spacing <= 0.0) return T(1.0);
-  const T mu = sqrt(f.mu_x * f.mu_x + f.mu_y * f.mu_y + 1e-24);
-  const T d = spacing * mu / sqrt(lambda * lambda + kFloor2);
+  const T d0_sq =
+      (spacing * spacing) * (f.mu_x * f.mu_x + f.mu_y * f.mu_y) / (lambda * lambda + kFloor2);
+  const T d = d0_sq / sqrt(d0_sq + kWakeEdge * kWakeEdge);
   if (!(ValueOf(d) < 2.0)) return T(0.0);
   const T h = 0.5 * d;
   return (2.0 / kPi) * (acos(h) - h * sqrt(1.0 - h * h));
