@@ -22,5 +22,8 @@ endif()
 if(COLIBRI_BUILD_TESTS)
   add_test(NAME examples.trv80_runs
            COMMAND trv80_example ${CMAKE_CURRENT_BINARY_DIR}/results --duration 3)
-  set_tests_properties(examples.trv80_runs PROPERTIES TIMEOUT 300)
+  # Whole-aircraft time marching of eight individual-blade rotors (and, since
+  # the inflow harmonics, a 10 s periodic trim): labelled `slow`, like the
+  # TRV-80 test suites, so the sanitizer pass leaves it out.
+  set_tests_properties(examples.trv80_runs PROPERTIES TIMEOUT 600 LABELS slow)
 endif()
