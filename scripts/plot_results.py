@@ -37,7 +37,10 @@ def plot_history(directory):
         ["body.theta", "body.phi"],
         ["body.q", "body.p", "body.r"],
         ["body.u", "body.v", "body.w"],
-        ["rotor1.omega", "rotor2.omega", "rotor3.omega", "rotor4.omega"],
+        # The rotors' speeds (the speed-loop states of speed mode control) and,
+        # dashed, the commanded speeds (the mixer's effectors rotorN.omega).
+        ["rotor1.speed", "rotor2.speed", "rotor3.speed", "rotor4.speed",
+         "rotor1.omega", "rotor2.omega", "rotor3.omega", "rotor4.omega"],
     ]
     panels = [[n for n in group if n in cols] for group in wanted]
     panels = [p for p in panels if p]
@@ -46,7 +49,9 @@ def plot_history(directory):
         axes = [axes]
     for ax, group in zip(axes, panels):
         for n in group:
-            ax.plot(t, cols[n], label=n)
+            commanded = n.endswith(".omega") and n[: -len(".omega")] + ".speed" in cols
+            ax.plot(t, cols[n], label=n + (" (command)" if commanded else ""),
+                    ls="--" if commanded else "-", lw=0.8 if commanded else 1.5)
         ax.set_ylabel(f"[{units.get(group[0], '')}]")
         ax.legend(loc="upper right", fontsize=8)
         ax.grid(True, alpha=0.3)
