@@ -156,9 +156,7 @@ class RotorBlock : public Block {
     } else {
       omega = in.ref(ref_omega_);
     }
-    if (!(ValueOf(omega) >= omega_min_))
-      throw ModelError(name() + ": rotor speed " + std::to_string(ValueOf(omega)) +
-                       " rad/s is below the minimum " + std::to_string(omega_min_) + " rad/s");
+    RequireAboveMinimum(ValueOf(omega), "rotor speed");
     return omega;
   }
 
@@ -177,10 +175,15 @@ class RotorBlock : public Block {
     } else {
       omega = in.ref(ref_omega_);
     }
-    if (!(ValueOf(omega) >= omega_min_))
-      throw ModelError(name() + ": commanded rotor speed " + std::to_string(ValueOf(omega)) +
-                       " rad/s is below the minimum " + std::to_string(omega_min_) + " rad/s");
+    RequireAboveMinimum(ValueOf(omega), "commanded rotor speed");
     return omega;
+  }
+
+  /// ModelError "<rotor>: <what> X rad/s is below the minimum Y rad/s" (NaN too).
+  void RequireAboveMinimum(double omega, const char* what) const {
+    if (!(omega >= omega_min_))
+      throw ModelError(name() + ": " + what + " " + std::to_string(omega) +
+                       " rad/s is below the minimum " + std::to_string(omega_min_) + " rad/s");
   }
 
   /// The speed-loop row τ_Ω Ω̇ + Ω − Ω_c = 0 into r[speed state] (control only).
