@@ -27,6 +27,14 @@ find_package(Ceres 2.1 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)  # result files (JSON)
+find_package(CLI11 2.1 REQUIRED)           # the command line
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio>=1.5.20)  # MAT-files (v5, v7.3)
+
+# The version header every result file and `colibri --version` read.
+configure_file(${PROJECT_SOURCE_DIR}/include/colibri/version.hpp.in
+               ${PROJECT_BINARY_DIR}/include/colibri/version.hpp @ONLY)
 
 include(GNUInstallDirs)
 # Where this build writes its plugins (the loader searches it too).

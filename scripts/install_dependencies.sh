@@ -6,8 +6,9 @@ packages=(
   build-essential cmake
   libeigen3-dev libsundials-dev libceres-dev
   liburdfdom-dev liburdfdom-tools libtinyxml2-dev
+  nlohmann-json3-dev libcli11-dev libmatio-dev pkg-config
   libgtest-dev libbenchmark-dev
-  python3 python3-matplotlib
+  python3 python3-matplotlib python3-scipy python3-h5py
 )
 missing=()
 for p in "${packages[@]}"; do

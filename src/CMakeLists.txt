@@ -28,13 +28,15 @@ set_target_properties(colibri PROPERTIES VERSION ${PROJECT_VERSION}
 target_compile_features(colibri PUBLIC cxx_std_17)
 target_include_directories(colibri PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(colibri
   PUBLIC Eigen3::Eigen Ceres::ceres
   PRIVATE colibri_warnings
           SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ${CMAKE_DL_LIBS})
+          ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ${CMAKE_DL_LIBS}
+          nlohmann_json::nlohmann_json PkgConfig::MATIO)
 target_compile_definitions(colibri PRIVATE
   COLIBRI_PLUGIN_BUILD_DIR="${COLIBRI_PLUGIN_BUILD_DIR}"
   COLIBRI_PLUGIN_INSTALL_DIR="${COLIBRI_PLUGIN_INSTALL_DIR}"
@@ -48,7 +50,10 @@ install(TARGETS colibri EXPORT colibriTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/colibri DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/colibri DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        PATTERN "*.in" EXCLUDE)
+install(FILES ${PROJECT_BINARY_DIR}/include/colibri/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/colibri)
 # Data the models find by name (the generic airfoil table: airfoil="generic").
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/airfoils DESTINATION ${CMAKE_INSTALL_DATADIR}/colibri)
 install(EXPORT colibriTargets NAMESPACE colibri::
@@ -67,5 +72,5 @@ install(FILES ${PROJECT_BINARY_DIR}/colibriConfig.cmake
 add_executable(colibri_cli cli/main.cpp)
 set_target_properties(colibri_cli PROPERTIES OUTPUT_NAME colibri
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(colibri_cli PRIVATE colibri colibri_warnings)
+target_link_libraries(colibri_cli PRIVATE colibri colibri_warnings CLI11::CLI11)
 install(TARGETS colibri_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

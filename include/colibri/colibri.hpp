@@ -12,6 +12,7 @@
 #include "colibri/core/environment.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/core/rotation.hpp"
+#include "colibri/core/progress.hpp"
 #include "colibri/core/types.hpp"
 #include "colibri/description/aircraft_description.hpp"
 #include "colibri/description/units.hpp"
@@ -23,3 +24,4 @@
 #include "colibri/solvers/linearize.hpp"
 #include "colibri/solvers/simulate.hpp"
 #include "colibri/solvers/trim.hpp"
+#include "colibri/version.hpp"

@@ -412,7 +412,10 @@ int Run(Args& a) {
     so.duration = a.duration;
     so.output_interval = 1.0 / a.rate;
     so.outputs = a.outputs;
-    so.progress = a.duration > 30.0;
+    if (a.duration > 30.0)
+      so.progress = [](const colibri::ProgressReport& r) {
+        std::fprintf(stderr, "\r  %s: %s%s", r.task.c_str(), r.detail.c_str(), r.finished ? "\n" : "");
+      };
     so.max_azimuth_step = a.azimuth_step;
     const colibri::TimeHistory th = colibri::Simulate(*ac, start, a.inputs, so);
     th.WriteCsv(OutFile(a, "time_history.csv"));

@@ -374,8 +374,11 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
       record(next * opt.output_interval);
       ++next;
       limit_step();
-      if (opt.progress && next % std::max<long>(1, nsamples / 20) == 0)
-        std::fprintf(stderr, "\r  simulated %.2f of %.2f s", tret, opt.duration);
+      if (opt.progress && next % std::max<long>(1, nsamples / 20) == 0) {
+        char line[80];
+        std::snprintf(line, sizeof(line), "%.2f of %.2f s", tret, opt.duration);
+        opt.progress({"simulate", tret / opt.duration, line, false});
+      }
     }
     if (tret < t1 - 1e-12 * std::max(1.0, t1)) {
       flag = IDASolve(mem, t1, &tret, y.v, yp.v, IDA_NORMAL);
@@ -383,7 +386,7 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
     }
     t0 = t1;
   }
-  if (opt.progress) std::fprintf(stderr, "\n");
+  if (opt.progress) opt.progress({"simulate", 1.0, "done", true});
   accumulate();
   th.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -20,11 +20,28 @@
 #include <vector>
 
 #include "colibri/core/aircraft.hpp"
+#include "colibri/core/progress.hpp"
 #include "colibri/solvers/input_signal.hpp"
 
 namespace colibri {
 
 enum class LinearSolverKind { kEigenDense, kSundialsDense };
+
+struct TimeHistory;
+struct SimulationStats;
+
+/// Sees a simulation's samples one at a time, in order (SimulationOptions).
+class SampleObserver {
+ public:
+  virtual ~SampleObserver() = default;
+  /// Before the first sample: `header` has the names and units, no samples.
+  virtual void Begin(const TimeHistory& header) = 0;
+  /// One sample: time, states, their derivatives, inputs, recorded outputs.
+  virtual void Sample(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
+                      const Eigen::VectorXd& u, const Eigen::VectorXd& y) = 0;
+  /// After the last sample.
+  virtual void End(const SimulationStats& stats) { (void)stats; }
+};
 
 struct SimulationOptions {
   double duration = 10.0;         ///< s
@@ -40,7 +57,12 @@ struct SimulationOptions {
   LinearSolverKind linear_solver = LinearSolverKind::kEigenDense;
   std::vector<std::string> outputs;  ///< derived outputs to record (states always are)
   bool saturate_effectors = true;
-  bool progress = false;  ///< a progress line on stderr
+  ProgressCallback progress;  ///< called at about every 5 % of the run (may be null)
+  /// Receives the samples as they are taken (a streamed writer); may be null.
+  SampleObserver* observer = nullptr;
+  /// Keep the samples in the returned TimeHistory (false: names, units and
+  /// statistics only, for runs too long to hold in memory; needs an observer).
+  bool keep_samples = true;
 };
 
 struct SimulationStats {

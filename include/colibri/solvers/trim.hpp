@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "colibri/core/aircraft.hpp"
+#include "colibri/core/progress.hpp"
 #include "colibri/solvers/periodic.hpp"
 
 namespace colibri {
@@ -40,6 +41,13 @@ struct TrimSpec {
   /// climb rate follows from the solution (for example, trim with a collective
   /// input fixed and find the steady climb it gives).
   bool free_climb_rate = false;
+  /// States whose derivative the trim leaves free (a battery's state of
+  /// charge, fuel, a slowly climbing altitude): the state is held at its
+  /// guess and its derivative becomes an unknown solved from its own row, so
+  /// the problem stays square. Reported in TrimResult::free_derivatives.
+  std::vector<std::string> free_derivatives;
+  /// Called after each solver iteration (may be null).
+  ProgressCallback progress;
   /// Aircraft with azimuth clocks (individual-blade rotors): harmonics,
   /// samples per revolution and averaging rule of the periodic trim
   /// (solvers/periodic.hpp). Ignored otherwise.
@@ -60,6 +68,9 @@ struct TrimResult {
   std::vector<std::string> equation_names;
   Eigen::VectorXd residuals;              ///< scaled, per equation
   std::vector<std::string> active_limits; ///< unknowns at one of their bounds
+  /// The states of TrimSpec::free_derivatives and the derivative each has at
+  /// the trim (SI per second).
+  std::vector<std::pair<std::string, double>> free_derivatives;
   std::string message;                    ///< human-readable summary or failure
 };
 
