@@ -78,3 +78,34 @@ if(COLIBRI_PYTHON3)
   add_test(NAME xml.shipped_files_are_well_formed
            COMMAND ${COLIBRI_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/xml_well_formed.py ${PROJECT_SOURCE_DIR})
 endif()
+
+# Every sh/bash block of the README and the docs runs as written (or says, in a
+# `<!-- doc-test: skip REASON -->` line, which test runs it instead):
+# tests/docs/doc_commands.py, in a scratch copy of the checkout's top.
+set(COLIBRI_DOC_PYTHON /usr/bin/python3)
+if(NOT EXISTS ${COLIBRI_DOC_PYTHON})
+  set(COLIBRI_DOC_PYTHON ${COLIBRI_PYTHON3})
+endif()
+foreach(doc README.md docs/plugins.md examples/custom_motor_plugin/README.md
+            examples/trv80/README.md examples/trv80_rotor_stand/README.md)
+  string(REGEX REPLACE "[/.]" "_" doc_id "${doc}")
+  add_test(NAME docs.commands.${doc_id}
+           COMMAND ${COLIBRI_DOC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${doc})
+  set_tests_properties(docs.commands.${doc_id} PROPERTIES TIMEOUT 1200)
+endforeach()
+set_tests_properties(docs.commands.examples_trv80_README_md PROPERTIES LABELS slow)
+# The harness itself: a failing block and a skip without a reason are failures.
+# (The messages are the harness's; ls exits 2 for a missing file.)
+set(doc_harness_failing_block "failing_block.md:8: FAILED with status 2")
+set(doc_harness_skip_without_reason "skip_without_reason.md:5: 'doc-test: skip' needs a reason")
+foreach(bad failing_block skip_without_reason)
+  add_test(NAME docs.harness_rejects_${bad}
+           COMMAND ${COLIBRI_DOC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} tests/docs/fixtures/${bad}.md)
+  set_tests_properties(docs.harness_rejects_${bad} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "${doc_harness_${bad}}")
+endforeach()
+add_test(NAME docs.harness_runs_blocks_in_order_in_one_folder
+         COMMAND ${COLIBRI_DOC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} tests/docs/fixtures/passing.md)
