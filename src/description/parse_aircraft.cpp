@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -257,6 +258,7 @@ const std::vector<ParamSpecXml>& BladeRotorTable() {
         {"hinge_offset", Dimension::kNone, false, 0},
         {"flap_damping", Dimension::kViscousFriction, false, 0},
         {"blade_mass", Dimension::kMass, false, 0},
+        {"flap_moment", Dimension::kFirstMoment, false, 0},
         {"tip_chord", Dimension::kLength, false, 0},
         {"thickness", Dimension::kNone, false, 0.12},
         {"tip_thickness", Dimension::kNone, false, 0},
@@ -385,6 +387,7 @@ void ReadBladeModel(const Context& c, const XMLElement* e, const Context& airfoi
   b.hinge_offset = Get(params, t, "hinge_offset");
   b.flap_damping = Get(params, t, "flap_damping");
   b.blade_mass = Get(params, t, "blade_mass");
+  b.flap_moment = Get(params, t, "flap_moment");
   b.tip_chord = Get(params, t, "tip_chord");
   b.thickness = Get(params, t, "thickness");
   b.tip_thickness = Get(params, t, "tip_thickness");
@@ -414,6 +417,38 @@ void ReadBladeModel(const Context& c, const XMLElement* e, const Context& airfoi
   if (r.flap == FlapModel::kHinged && !(b.blade_mass > 0.0 || r.flap_inertia > 0.0))
     RequireRange(c, e, params, "blade_mass", false,
                  "must be > 0 kg (or give flap_inertia > 0) for a hinged rotor");
+  // The blade's mass M, first moment S_beta and second moment I_beta about the
+  // hinge, over its length L = (1 - e) R outboard of it, are moments of one
+  // non-negative mass distribution m(r) on [0, L]: S = int m r dr <= M L,
+  // I = int m r^2 dr <= M L^2, and S^2 <= M I (Cauchy-Schwarz). A uniform blade
+  // (the defaults: S = M L / 2, I = M L^2 / 3) satisfies all three.
+  RequireRange(c, e, params, "flap_moment", b.flap_moment >= 0.0, "must be >= 0 kg*m");
+  if (b.flap_moment > 0.0 && !(b.blade_mass > 0.0))
+    RequireRange(c, e, params, "flap_moment", false,
+                 "needs blade_mass > 0 kg (a first moment of mass needs mass)");
+  if (b.blade_mass > 0.0) {
+    const double len = (1.0 - b.hinge_offset) * r.radius;
+    const double m = b.blade_mass;
+    const double s1 = b.flap_moment > 0.0 ? b.flap_moment : m * len / 2.0;
+    const double i2 = r.flap_inertia > 0.0 ? r.flap_inertia : m * len * len / 3.0;
+    auto num = [](double v) {
+      std::ostringstream os;
+      os << std::setprecision(6) << v;
+      return os.str();
+    };
+    RequireRange(c, e, params, "flap_moment", s1 <= m * len * (1.0 + 1e-12),
+                 "(" + num(s1) + " kg*m) must be <= blade_mass x blade length outboard of the "
+                 "hinge (" + num(m * len) + " kg*m: all the mass at the tip)");
+    RequireRange(c, e, params, "flap_inertia", i2 <= m * len * len * (1.0 + 1e-12),
+                 "(" + num(i2) + " kg*m^2) must be <= blade_mass x (blade length outboard of the "
+                 "hinge)^2 (" + num(m * len * len) + " kg*m^2: all the mass at the tip)");
+    RequireRange(c, e, params, b.flap_moment > 0.0 ? "flap_moment" : "flap_inertia",
+                 s1 * s1 <= m * i2 * (1.0 + 1e-12),
+                 "breaks flap_moment^2 <= blade_mass x flap_inertia (" + num(s1 * s1) + " > " +
+                     num(m * i2) + " kg^2*m^2), which holds for any distribution of mass along "
+                     "the blade (a flap_moment not given is the uniform blade's, blade_mass x "
+                     "length / 2; a flap_inertia not given, blade_mass x length^2 / 3)");
+  }
 }
 
 // A rotor element, possibly completed by a component file (JSBSim style).

@@ -46,6 +46,8 @@ const std::vector<Unit>& Table(Dimension d) {
   // 1 V/krpm = 1 V per 1000·π/30 rad/s.
   static const std::vector<Unit> emf = {{"V*s/rad", 1.0}, {"N*m/A", 1.0}, {"V/krpm", 30.0 / (1000.0 * M_PI)}};
   static const std::vector<Unit> visc = {{"N*m*s/rad", 1.0}};
+  static const std::vector<Unit> moment1 = {
+      {"kg*m", 1.0}, {"g*cm", 1e-5}, {"slug*ft", kSlug * kFt}, {"lb*ft", kLb * kFt}};
   switch (d) {
     case Dimension::kNone: return none;
     case Dimension::kLength: return length;
@@ -66,6 +68,7 @@ const std::vector<Unit>& Table(Dimension d) {
     case Dimension::kInductance: return henry;
     case Dimension::kBackEmf: return emf;
     case Dimension::kViscousFriction: return visc;
+    case Dimension::kFirstMoment: return moment1;
   }
   return none;
 }

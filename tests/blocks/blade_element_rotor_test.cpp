@@ -883,6 +883,7 @@ TEST(BladeElementRotorDescription, ParsesEveryBladeParameterInSi) {
   EXPECT_EQ(u.blades.tip_thickness, 0.12);
   EXPECT_EQ(u.blades.hinge_offset, 0.05);
   EXPECT_EQ(u.blades.blade_mass, 4.0);
+  EXPECT_EQ(u.blades.flap_moment, 3.8);  // kg*m, SI as written
   EXPECT_EQ(u.blades.flap_damping, 20.0);
   EXPECT_EQ(u.blades.tip_loss_factor, 0.97);
   EXPECT_EQ(u.blades.induced_power_factor, 1.15);
@@ -942,7 +943,7 @@ std::string Variant(const std::string& from, const std::string& to,
 TEST(BladeElementRotorDescription, BadValuesAreLocated) {
   using colibri::ParseAircraftFile;
   // Line numbers: the upper rotor element starts at line 35 of the file,
-  // its hinge_offset at 45, tip_loss_factor at 50.
+  // its hinge_offset at 45, tip_loss_factor at 51; the lower rotor at 62.
   COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(Variant("model=\"blades\" flap", "model=\"vanes\" flap")),
                             ConfigError, ":35:", "rotor model 'vanes' is not known (accepted: disk, blades)");
   COLIBRI_EXPECT_THROW_WITH(
@@ -953,7 +954,7 @@ TEST(BladeElementRotorDescription, BadValuesAreLocated) {
       ConfigError, "parameter 'root_cutout' must be >= hinge_offset");
   COLIBRI_EXPECT_THROW_WITH(
       ParseAircraftFile(Variant("\"tip_loss_factor\" value=\"0.97\"", "\"tip_loss_factor\" value=\"1.5\"")),
-      ConfigError, ":50:", "parameter 'tip_loss_factor' must be in (root_cutout, 1)");
+      ConfigError, ":51:", "parameter 'tip_loss_factor' must be in (root_cutout, 1)");
   COLIBRI_EXPECT_THROW_WITH(
       ParseAircraftFile(Variant("\"induced_power_factor\" value=\"1.15\"", "\"induced_power_factor\" value=\"0.5\"")),
       ConfigError, "parameter 'induced_power_factor' must be in [1, 3]");
@@ -974,7 +975,7 @@ TEST(BladeElementRotorDescription, BadValuesAreLocated) {
   COLIBRI_EXPECT_THROW_WITH(
       ParseAircraftFile(Variant("sense=\"cw\" model=\"blades\"", "sense=\"cw\" model=\"disk\"",
                                 "\"drag1\"", "\"drag2\"")),
-      ConfigError, ":61:", "attribute 'airfoil' applies to model=\"blades\" only");
+      ConfigError, ":62:", "attribute 'airfoil' applies to model=\"blades\" only");
   COLIBRI_EXPECT_THROW_WITH(
       ParseAircraftFile(Variant("sense=\"cw\" model=\"blades\"", "sense=\"cw\" model=\"disk\"")),
       ConfigError, "unknown parameter 'drag1'");

@@ -26,6 +26,7 @@ enum class Dimension {
   kInductance,       ///< H, mH, uH
   kBackEmf,          ///< V*s/rad (= N*m/A), V/krpm
   kViscousFriction,  ///< N*m*s/rad
+  kFirstMoment,      ///< kg*m, g*cm, slug*ft, lb*ft (a mass moment, e.g. a blade's S_beta)
 };
 
 /// The SI unit of a dimension, as written in messages ("m", "rad/s", ...).

@@ -44,6 +44,7 @@
     <colibri:param name="root_cutout" value="0.15"/>
     <colibri:param name="hinge_offset" value="0.05"/>
     <colibri:param name="blade_mass" value="4" unit="kg"/>
+    <colibri:param name="flap_moment" value="3.8" unit="kg*m"/>  <!-- the uniform blade's M (1 - e) R / 2 -->
     <colibri:param name="flap_stiffness" value="500"/>
     <colibri:param name="flap_damping" value="20"/>
     <colibri:param name="precone" value="2" unit="deg"/>
