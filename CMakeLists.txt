@@ -37,9 +37,18 @@ configure_file(${PROJECT_SOURCE_DIR}/include/colibri/version.hpp.in
                ${PROJECT_BINARY_DIR}/include/colibri/version.hpp @ONLY)
 
 include(GNUInstallDirs)
-# Where this build writes its plugins (the loader searches it too).
-set(COLIBRI_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/lib/colibri/plugins")
-set(COLIBRI_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_FULL_LIBDIR}/colibri/plugins")
+# The build tree is laid out like an install: libraries (libcolibri, the shipped
+# plugins in lib/colibri/plugins) under <build>/lib, executables under
+# <build>/bin. The plugin loader looks for its plugins next to the libcolibri it
+# runs from (<folder of libcolibri.so>/colibri/plugins, found at run time), so
+# the build tree and an installed tree each find their own plugins and nothing
+# else: no path of this build or of the install prefix is compiled in
+# (docs/plugins.md, "Search path").
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+# Where the shipped plugins are written in the build tree.
+set(COLIBRI_BUILD_PLUGIN_DIR "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/colibri/plugins")
 
 add_subdirectory(src)
 if(COLIBRI_BUILD_PLUGINS)

@@ -1,4 +1,4 @@
-# Benchmarks (not timed tests): run build/benchmarks/colibri_benchmarks.
+# Benchmarks (not timed tests): run build/bin/colibri_benchmarks.
 find_package(benchmark REQUIRED)
 add_executable(colibri_benchmarks core_benchmarks.cpp)
 target_include_directories(colibri_benchmarks PRIVATE "${PROJECT_SOURCE_DIR}/examples/host_app")

@@ -6,7 +6,7 @@
 // high-order linearization (harmonic decomposition), and simulated seconds per
 // wall-clock second of time marching (counter "sim_s_per_wall_s").
 //
-//   build/benchmarks/colibri_blade_benchmarks [--benchmark_filter=...]
+//   build/bin/colibri_blade_benchmarks [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
 

@@ -3,7 +3,7 @@
 // Jacobian, a trim, a linearization, and simulated seconds per wall-clock
 // second of time marching (counter "sim_s_per_wall_s").
 //
-//   build/benchmarks/colibri_benchmarks [--benchmark_filter=...]
+//   build/bin/colibri_benchmarks [--benchmark_filter=...]
 
 #include <benchmark/benchmark.h>
 

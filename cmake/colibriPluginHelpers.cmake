@@ -3,7 +3,12 @@
 # Builds a propulsion plugin: a module library named libcolibri_<name>.so,
 # linked against colibri::colibri, with only the COLIBRI_PLUGIN entry symbol
 # visible. Works in the colibri tree and in projects that find_package(colibri).
-# COLIBRI_PLUGIN_OUTPUT_DIRECTORY, if set, is where the library is written.
+# COLIBRI_PLUGIN_OUTPUT_DIRECTORY, if set, is where the library is written
+# (otherwise CMake's default: CMAKE_LIBRARY_OUTPUT_DIRECTORY or the current
+# binary folder). colibri finds a plugin on COLIBRI_PLUGIN_PATH, in the folder
+# next to the libcolibri it runs with (<libdir>/colibri/plugins, where the
+# install rule below puts it), or next to a description that names its model
+# (docs/plugins.md).
 function(colibri_add_plugin name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)

@@ -11,7 +11,7 @@ aircraft="$here/examples/quadrotor/quadrotor.urdf"
 "$here/scripts/install_dependencies.sh"
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$here/build" --target colibri_cli -j"$(nproc)"
-colibri="$here/build/src/colibri"
+colibri="$here/build/bin/colibri"
 "$colibri" trim "$aircraft" --hover --out "$out"
 "$colibri" simulate "$aircraft" --input lon:doublet:0.05:1:0.5 --duration 6 \
     --output body.airspeed --output rotor1.power --out "$out"

@@ -38,8 +38,6 @@ target_link_libraries(colibri
           ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ${CMAKE_DL_LIBS}
           nlohmann_json::nlohmann_json PkgConfig::MATIO)
 target_compile_definitions(colibri PRIVATE
-  COLIBRI_PLUGIN_BUILD_DIR="${COLIBRI_PLUGIN_BUILD_DIR}"
-  COLIBRI_PLUGIN_INSTALL_DIR="${COLIBRI_PLUGIN_INSTALL_DIR}"
   COLIBRI_DATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}/data"
   COLIBRI_DATA_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/colibri")
 target_include_directories(colibri PRIVATE ${urdfdom_INCLUDE_DIRS})

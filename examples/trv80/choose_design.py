@@ -4,7 +4,7 @@
 aerodynamic defaults change (the test Trv80Hover.HoversAtTheNominalSpeed fails
 when they move the hover speed).
 
-  examples/trv80/choose_design.py [--cli build/src/colibri] [--write]
+  examples/trv80/choose_design.py [--cli build/bin/colibri] [--write]
 
 1. Collective: the fixed pitch theta0 (one value for all eight rotors, the
    component components/trv80_rotor.xml) for which the mean of the eight rotor
@@ -141,7 +141,7 @@ def rewrite(path, pattern, value):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--cli", default=os.path.join(ROOT, "build", "src", "colibri"))
+    ap.add_argument("--cli", default=os.path.join(ROOT, "build", "bin", "colibri"))
     ap.add_argument("--write", action="store_true", help="rewrite the example's files")
     args = ap.parse_args()
     blades = os.path.join(HERE, "trv80.urdf")

@@ -14,7 +14,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 fi
 cmake --build "$build" --target trv80_example malpica_dc_motor -j2 >/dev/null
-"$build/examples/trv80/trv80_example" "$out"
+"$build/bin/trv80_example" "$out"
 # Debian's python3 carries python3-matplotlib (a pyenv python3 earlier on PATH may not).
 py=/usr/bin/python3
 [ -x "$py" ] || py=python3
