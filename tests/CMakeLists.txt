@@ -24,7 +24,10 @@ foreach(src IN LISTS colibri_test_sources)
   if(name MATCHES "^(examples_trv80_consistency_test|examples_trv80_test|solvers_dissimilar_speeds_test)$")
     set(labels slow)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
+  # Hermetic: no test sees the COLIBRI_PLUGIN_PATH of the shell that runs
+  # ctest (the plugin tests set it themselves where they test it).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+                       ENVIRONMENT_MODIFICATION "COLIBRI_PLUGIN_PATH=unset:" LABELS "${labels}")
 endforeach()
 
 # The installed package: install this build to a scratch prefix, then configure,
@@ -38,16 +41,24 @@ add_test(NAME install.host_app_builds_against_installed_tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install.host_app_builds_against_installed_tree PROPERTIES TIMEOUT 900)
 
-# Deliberately broken plugins (tests/plugin/broken) for the loader's tests, in a
-# folder of their own; the plugin tests also need the shipped plugins built.
+# Deliberately broken plugins (tests/plugin/broken) and the throttle/current
+# input plugin (tests/plugin/throttle) for the loader's tests, each in a folder
+# of its own; the plugin tests also need the shipped plugins built.
 set(COLIBRI_BROKEN_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken_plugins")
 add_subdirectory(plugin/broken)
-if(TARGET plugin_plugin_loader_test)
-  target_compile_definitions(plugin_plugin_loader_test PRIVATE
-    COLIBRI_BROKEN_PLUGIN_DIR="${COLIBRI_BROKEN_PLUGIN_DIR}")
-  add_dependencies(plugin_plugin_loader_test colibri_broken_plugins malpica_dc_motor
-                   dc_motor_inductance)
-endif()
+set(COLIBRI_INPUT_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/input_plugins")
+add_subdirectory(plugin/throttle)
+foreach(t plugin_plugin_loader_test plugin_throttle_input_test)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE
+      COLIBRI_BROKEN_PLUGIN_DIR="${COLIBRI_BROKEN_PLUGIN_DIR}"
+      COLIBRI_INPUT_PLUGIN_DIR="${COLIBRI_INPUT_PLUGIN_DIR}"
+      COLIBRI_LIBRARY_DIR="$<TARGET_FILE_DIR:colibri>"
+      COLIBRI_BUILD_DIR="${PROJECT_BINARY_DIR}")
+    add_dependencies(${t} colibri_broken_plugins test_input_motors malpica_dc_motor
+                     dc_motor_inductance)
+  endif()
+endforeach()
 foreach(t propulsion_dc_motor_test propulsion_geared_drive_test)
   if(TARGET ${t})
     add_dependencies(${t} malpica_dc_motor dc_motor_inductance)
@@ -62,6 +73,7 @@ add_test(NAME install.custom_plugin_builds_and_trims_against_installed_tree
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/custom_plugin_test
+    -DCONFIGURED_PREFIX=${CMAKE_INSTALL_PREFIX}
     -DSANITIZE=${COLIBRI_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_plugin_test.cmake)
 set_tests_properties(install.custom_plugin_builds_and_trims_against_installed_tree PROPERTIES TIMEOUT 900)
@@ -71,6 +83,10 @@ set_tests_properties(install.custom_plugin_builds_and_trims_against_installed_tr
 set_tests_properties(install.host_app_builds_against_installed_tree
                      install.custom_plugin_builds_and_trims_against_installed_tree
                      PROPERTIES RESOURCE_LOCK colibri_install)
+# Neither sees the COLIBRI_PLUGIN_PATH of the shell that runs ctest.
+set_tests_properties(install.host_app_builds_against_installed_tree
+                     install.custom_plugin_builds_and_trims_against_installed_tree
+                     PROPERTIES ENVIRONMENT_MODIFICATION "COLIBRI_PLUGIN_PATH=unset:")
 
 # Shipped XML files are well-formed for strict parsers too.
 find_program(COLIBRI_PYTHON3 NAMES python3)

@@ -35,6 +35,8 @@
 
 #include <colibri/plugin/register_plugin.hpp>
 
+#include <limits>
+
 namespace {
 
 using colibri::Dimension;
@@ -50,6 +52,15 @@ class EscBrushlessMotor final : public colibri::PropulsionModel {
         {"J", Dimension::kInertia, false, 0.0, "inertia of the motor's rotating parts"},
     };
     return p;
+  }
+  // The input the model reads, declared for the description parser: the
+  // voltage asked of the ESC, u >= 0 V (the ESC does not reverse). A mixer
+  // effector driving it takes a voltage unit (V, mV) and limits within
+  // [0, +inf) V; `colibri plugins` prints the declaration. (A throttle command
+  // would be colibri::ThrottleInput(): dimensionless, in [0, 1].)
+  static colibri::PropulsionInputSpec Input() {
+    return colibri::VoltageInput(0.0, std::numeric_limits<double>::infinity(),
+                                 "voltage asked of the ESC, u = throttle x battery voltage");
   }
 
   explicit EscBrushlessMotor(const colibri::PropulsionConfig& c)

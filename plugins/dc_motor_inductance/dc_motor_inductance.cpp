@@ -10,6 +10,8 @@
 
 #include <colibri/plugin/register_plugin.hpp>
 
+#include <limits>
+
 namespace {
 
 using colibri::Dimension;
@@ -29,6 +31,12 @@ class DcMotorInductance final : public colibri::PropulsionModel {
          "(one external spur mesh)"},
     };
     return p;
+  }
+  // The input: the armature voltage, of any value.
+  static colibri::PropulsionInputSpec Input() {
+    return colibri::VoltageInput(-std::numeric_limits<double>::infinity(),
+                                 std::numeric_limits<double>::infinity(),
+                                 "armature voltage V_a (either sign: the motor runs both ways)");
   }
 
   explicit DcMotorInductance(const colibri::PropulsionConfig& c)

@@ -30,6 +30,8 @@
 
 #include <colibri/plugin/register_plugin.hpp>
 
+#include <limits>
+
 namespace {
 
 using colibri::Dimension;
@@ -48,6 +50,12 @@ class MalpicaDcMotor final : public colibri::PropulsionModel {
          "(one external spur mesh)"},
     };
     return p;
+  }
+  // The input: the armature voltage, of any value.
+  static colibri::PropulsionInputSpec Input() {
+    return colibri::VoltageInput(-std::numeric_limits<double>::infinity(),
+                                 std::numeric_limits<double>::infinity(),
+                                 "armature voltage V_a (either sign: the motor runs both ways)");
   }
 
   explicit MalpicaDcMotor(const colibri::PropulsionConfig& c)

@@ -240,9 +240,10 @@ void Help(const std::string& command) {
                 "  --coordinates C       blade coordinates of a periodic model: 'harmonics' (default)\n"
                 "                        or 'multiblade' (rotors with 3 or more blades)\n\n%s", kTrimOptions);
   } else if (command == "plugins") {
-    std::printf("usage: colibri plugins [AIRCRAFT.urdf]\n\nLists the folders searched for propulsion plugins (COLIBRI_PLUGIN_PATH, the\n"
-                "aircraft file's folder if given, the installed and build plugin folders), the\n"
-                "models found with their parameters, and libraries that could not be used.\n");
+    std::printf("usage: colibri plugins [AIRCRAFT.urdf]\n\nPrints colibri's version, the folders searched for propulsion plugins in order\n"
+                "(COLIBRI_PLUGIN_PATH, the plugin folder next to libcolibri, and the aircraft\n"
+                "file's folder, if given, for the models it names), each model with its library,\n"
+                "input and parameters, duplicate models, and libraries that could not be used.\n");
   } else if (command == "info") {
     std::printf("usage: colibri info AIRCRAFT.urdf\n\nLists blocks, states, inputs, effectors, outputs and couplings,\n"
                 "and the trim problem of the default flight condition.\n");
@@ -355,22 +356,10 @@ int Run(Args& a) {
     return 0;
   }
   if (a.command == "plugins") {
-    const std::string dir =
-        a.file.empty() ? "" : std::filesystem::path(a.file).parent_path().string();
-    const colibri::PluginRegistry reg(
-        colibri::PluginRegistry::DefaultSearchPath(dir.empty() && !a.file.empty() ? "." : dir));
-    std::printf("search path:\n");
-    for (const auto& p : reg.search_path()) std::printf("  %s\n", p.c_str());
-    const auto models = reg.Models();
-    std::printf("models (%zu):\n", models.size());
-    for (const auto& m : models) {
-      std::printf("  %s  (%s %s, %s)\n    %s\n", m.name.c_str(), m.library_name.c_str(),
-                  m.version.c_str(), m.library.c_str(), m.description.c_str());
-      for (const auto& p : m.params)
-        std::printf("    %-12s [%s] %s%s\n", p.name, colibri::SiUnit(p.dimension).c_str(),
-                    p.description, p.required ? " (required)" : "");
-    }
-    for (const auto& p : reg.problems()) std::printf("could not use: %s\n", p.c_str());
+    const colibri::PluginRegistry reg(a.file.empty()
+                                          ? colibri::PluginRegistry::DefaultSearchPath()
+                                          : colibri::DescriptionPluginSearchPath(a.file));
+    std::printf("%s", colibri::DescribePlugins(reg).c_str());
     return 0;
   }
   const colibri::AircraftDescription d = colibri::ParseAircraftFile(a.file);

@@ -3,9 +3,11 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -863,15 +865,29 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
   ReadCoaxialPairs(c, robot, &d);
 
   // Propulsion models (plugins): one per rotor in speed mode 'state'. Their
-  // parameters' units come from the plugin's own parameter table.
-  std::set<std::string> propulsion_inputs;
+  // parameters' units come from the plugin's own parameter table, the unit and
+  // range of their input from the input the model declares. The plugin search
+  // looks in this file's folder for the models it names only
+  // (plugin_loader.hpp).
+  std::vector<std::string> named_models;
+  for (const XMLElement* e = robot->FirstChildElement("colibri:propulsion"); e;
+       e = e->NextSiblingElement("colibri:propulsion"))
+    if (const char* m = e->Attribute("model")) named_models.push_back(m);
+  // Each propulsion input signal, with the declaration of the model(s) reading it.
+  struct PropulsionInput {
+    Dimension dimension = Dimension::kVoltage;
+    double min = 0.0, max = 0.0;  // the declared range (intersection if several read it)
+    std::string readers;          // "the propulsion model 'M' of 'motor1'[, ...]"
+    std::string declared;         // "throttle [-] in [0, 1]"
+  };
+  std::map<std::string, PropulsionInput> propulsion_inputs;
   for (const XMLElement* e = robot->FirstChildElement("colibri:propulsion"); e;
        e = e->NextSiblingElement("colibri:propulsion")) {
     CheckAttributes(c, e, {"name", "rotor", "model", "input"});
     CheckChildren(c, e, {"colibri:param"});
     if (!d.plugins)
-      d.plugins = std::make_shared<PluginRegistry>(
-          PluginRegistry::DefaultSearchPath(c.dir.empty() ? "." : c.dir.string()));
+      d.plugins = std::make_shared<PluginRegistry>(PluginRegistry::DefaultSearchPath(
+          c.dir.empty() ? "." : c.dir.string(), named_models));
     PropulsionDescription pd;
     pd.where = Locate(c, e);
     PropulsionConfig& pc = pd.config;
@@ -916,9 +932,26 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
       }
     }
     pc.omega_nominal = driven->config.speed.omega;
-    pc.input = OptionalAttribute(e, "input", pc.name + ".voltage");
+    pc.input = OptionalAttribute(e, "input", pc.name + "." + info.input.name);
     pc.where = pd.where.ToString();
-    propulsion_inputs.insert(pc.input);
+    const std::string reader = "the propulsion model '" + pd.model + "' of '" + pc.name + "'";
+    auto [pi, fresh] = propulsion_inputs.try_emplace(pc.input);
+    if (fresh) {
+      pi->second = {info.input.dimension, info.input.min, info.input.max, reader,
+                    info.input.Describe()};
+    } else {
+      if (pi->second.dimension != info.input.dimension)
+        Fail(c, e, "input '" + pc.input + "' is read by " + pi->second.readers + " as " +
+                       pi->second.declared + " and by " + reader + " as " + info.input.Describe() +
+                       ": one signal cannot have two dimensions");
+      pi->second.min = std::max(pi->second.min, info.input.min);
+      pi->second.max = std::min(pi->second.max, info.input.max);
+      pi->second.readers += ", " + reader;
+      pi->second.declared += " and " + info.input.Describe();
+      if (!(pi->second.min < pi->second.max))
+        Fail(c, e, "input '" + pc.input + "' is read by " + pi->second.readers +
+                       ", whose declared ranges (" + pi->second.declared + ") do not overlap");
+    }
     d.propulsion.push_back(std::move(pd));
   }
   for (const auto& rd : d.rotors) {
@@ -931,9 +964,10 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
                         motor + "', but the file has no <colibri:propulsion name=\"" + motor + "\">");
   }
 
-  // Effectors the blocks read, for checking the mixer.
-  std::map<std::string, std::string> readers;  // effector -> unit
-  for (const auto& in : propulsion_inputs) readers[in] = "V";
+  // Effectors the blocks read, for checking the mixer: effector -> unit, and for
+  // a propulsion input the dimension and range its model(s) declare.
+  std::map<std::string, std::string> readers;
+  for (const auto& [in, pi] : propulsion_inputs) readers[in] = SiUnit(pi.dimension);
   for (const auto& rd : d.rotors) {
     const DiskRotorConfig& r = rd.config;
     if (r.speed.mode == SpeedMode::kControl)
@@ -976,10 +1010,11 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
         Fail(c, ef, "effector '" + n + "' drives no block (effectors the blocks read: " +
                         (known.empty() ? "none" : Join(known)) + ")");
       }
-      const Dimension dim = rd->second == "rad/s" ? Dimension::kAngularVelocity
-                            : rd->second == "rad" ? Dimension::kAngle
-                            : rd->second == "V"   ? Dimension::kVoltage
-                                                  : Dimension::kNone;
+      const auto prop = propulsion_inputs.find(n);
+      const Dimension dim = prop != propulsion_inputs.end() ? prop->second.dimension
+                            : rd->second == "rad/s"         ? Dimension::kAngularVelocity
+                            : rd->second == "rad"           ? Dimension::kAngle
+                                                            : Dimension::kNone;
       const std::string unit = OptionalAttribute(ef, "unit");
       auto si = [&](double v, const char* what) {
         double out = 0.0;
@@ -988,9 +1023,15 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
             Fail(c, ef, "unit of an omega_squared effector must be rad^2/s^2");
           return v;
         }
-        if (!ConvertToSi(v, unit, dim, &out))
-          Fail(c, ef, "unit '" + unit + "' is not a unit of this effector (accepted: " +
+        if (!ConvertToSi(v, unit, dim, &out)) {
+          std::string why;
+          if (prop != propulsion_inputs.end())
+            why = ": it drives the input of " + prop->second.readers + ", declared " +
+                  (dim == Dimension::kNone ? std::string("dimensionless") : "in " + SiUnit(dim)) +
+                  " (" + prop->second.declared + ")";
+          Fail(c, ef, "unit '" + unit + "' is not a unit of this effector" + why + " (accepted: " +
                           AcceptedUnits(dim) + ")");
+        }
         (void)what;
         return out;
       };
@@ -1010,6 +1051,22 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
       spec.unit = rd->second;
       if (ef->Attribute("min")) spec.lower = si(ParseDouble(c, ef, ef->Attribute("min"), "min"), "min");
       if (ef->Attribute("max")) spec.upper = si(ParseDouble(c, ef, ef->Attribute("max"), "max"), "max");
+      if (prop != propulsion_inputs.end()) {
+        // A propulsion input's effector commands within the range its model
+        // declares: limits left out are that range, limits given lie in it.
+        const PropulsionInput& pi = prop->second;
+        if (!ef->Attribute("min")) spec.lower = pi.min;
+        if (!ef->Attribute("max")) spec.upper = pi.max;
+        const bool low = spec.lower < pi.min, high = spec.upper > pi.max;
+        if (low || high) {
+          std::ostringstream os;
+          os << "effector '" << n << "' can command " << (low ? spec.lower : spec.upper)
+             << (pi.dimension == Dimension::kNone ? "" : " " + spec.unit) << " (its "
+             << (low ? "min" : "max") << "), outside the range of the input of " << pi.readers
+             << ": " << pi.declared << " (give min and max within it, or leave them out to take it)";
+          Fail(c, ef, os.str());
+        }
+      }
       if (!(spec.lower < spec.upper)) Fail(c, ef, "min must be smaller than max");
       d.mixer.effectors.push_back(spec);
     }
@@ -1037,14 +1094,16 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
   }
 
   // Propulsion inputs that no mixer row drives are inputs of the aircraft
-  // (set by a trim, a signal or the user), in volts.
-  for (const auto& in : propulsion_inputs) {
+  // (set by a trim, a signal or the user), in the unit of the dimension their
+  // model declares; default value 0 brought into the declared range.
+  for (const auto& [in, pi] : propulsion_inputs) {
     bool mixed = false;
     for (const auto& e : d.mixer.effectors) mixed |= e.name == in;
     if (mixed) continue;
     if (!names.insert(in).second)
       throw ConfigError(path + ": the propulsion input '" + in + "' clashes with another name");
-    d.inputs.push_back({in, "V", 0.0, "propulsion input"});
+    d.inputs.push_back({in, SiUnit(pi.dimension), std::min(std::max(0.0, pi.min), pi.max),
+                        "propulsion input of " + pi.readers + ": " + pi.declared});
   }
 
   if (const XMLElement* s = robot->FirstChildElement("colibri:sas")) {

@@ -2,8 +2,12 @@
 # of examples/custom_motor_plugin out of tree against that prefix
 # (find_package(colibri) + colibri_add_plugin), and runs the INSTALLED colibri CLI
 # with COLIBRI_PLUGIN_PATH on the plugin's build folder: `colibri plugins` lists the
-# model and `colibri trim` of the stand that uses it converges at 2500 rpm.
-foreach(v BUILD_DIR SOURCE_DIR WORK_DIR)
+# model and `colibri trim` of the stand that uses it converges at 2500 rpm. Also
+# checks that the installed and the build-tree colibri each see only their own
+# plugins (nothing of the other tree, no folder compiled in: CONFIGURED_PREFIX is
+# the build's CMAKE_INSTALL_PREFIX), and that a description's folder provides the
+# models the description names and nothing else.
+foreach(v BUILD_DIR SOURCE_DIR WORK_DIR CONFIGURED_PREFIX)
   if(NOT ${v})
     message(FATAL_ERROR "custom_plugin_test.cmake needs -D${v}=...")
   endif()
@@ -120,6 +124,84 @@ string(FIND "${CMAKE_MATCH_1}" "${real_prefix}/" at)
 if(NOT at EQUAL 0)
   message(FATAL_ERROR "the installed colibri loaded malpica_dc_motor from '${CMAKE_MATCH_1}', "
                       "not from its own prefix ${real_prefix}:\n${listing}")
+endif()
+
+# ---- each tree sees its own plugins and nothing else ---------------------------
+# The plugin search path is COLIBRI_PLUGIN_PATH, the folder next to the running
+# libcolibri, and a description's folder: nothing fixed at configure time. So
+# without COLIBRI_PLUGIN_PATH the installed tool lists only the plugins of its
+# prefix, the build-tree tool only those of the build tree, each model once, and
+# neither library has the other's plugin folder compiled in.
+file(REAL_PATH "${BUILD_DIR}" real_build)
+function(expect_only_own_plugins what listing own other)
+  string(REGEX MATCHALL "\\(malpica_dc_motor [0-9.]+, [^)]*\\)" malpica "${listing}")
+  list(LENGTH malpica n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "${what} lists malpica_dc_motor ${n} times, not once:\n${listing}")
+  endif()
+  string(REGEX MATCHALL "\\[next to libcolibri\\]" next "${listing}")
+  list(LENGTH next n)
+  if(NOT n EQUAL 1)
+    message(FATAL_ERROR "${what} searches ${n} folders next to libcolibri, not one:\n${listing}")
+  endif()
+  string(FIND "${listing}" "${own}/lib/colibri/plugins  [next to libcolibri]" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "${what} does not search ${own}/lib/colibri/plugins:\n${listing}")
+  endif()
+  # (The scratch prefix lies inside the build tree: compare the lib folders.)
+  string(FIND "${listing}" "${other}/lib/" at)
+  if(NOT at LESS 0)
+    message(FATAL_ERROR "${what} sees something of ${other}/lib:\n${listing}")
+  endif()
+  if(listing MATCHES "COLIBRI_PLUGIN_PATH\\]|warning:|error:")
+    message(FATAL_ERROR "${what} reports path folders or duplicates:\n${listing}")
+  endif()
+endfunction()
+run("installed colibri plugins, no COLIBRI_PLUGIN_PATH" ${without_path} "${colibri}" plugins)
+expect_only_own_plugins("the installed colibri" "${last_output}" "${real_prefix}" "${real_build}")
+run("build-tree colibri plugins, no COLIBRI_PLUGIN_PATH" ${without_path} "${BUILD_DIR}/bin/colibri" plugins)
+expect_only_own_plugins("the build-tree colibri" "${last_output}" "${real_build}" "${real_prefix}")
+# No plugin folder is compiled in: not the build's, not the configured install
+# prefix's (the old COLIBRI_PLUGIN_BUILD_DIR / COLIBRI_PLUGIN_INSTALL_DIR).
+file(GLOB installed_lib "${prefix}/lib/libcolibri.so.*.*.*")
+file(GLOB build_lib "${BUILD_DIR}/lib/libcolibri.so.*.*.*")
+foreach(f ${installed_lib} ${build_lib} "${prefix}/bin/colibri")
+  foreach(dir "${BUILD_DIR}/lib/colibri/plugins" "${real_build}/lib/colibri/plugins"
+              "${CONFIGURED_PREFIX}/lib/colibri/plugins")
+    file(STRINGS "${f}" hits LIMIT_COUNT 1 REGEX "${dir}")
+    if(hits)
+      message(FATAL_ERROR "${f} has the folder '${dir}' compiled in: ${hits}")
+    endif()
+  endforeach()
+endforeach()
+
+# ---- a description's folder, for the models it names ----------------------------
+# The stand and the plugin copied into one folder, with a copy of the shipped
+# malpica plugin (which the stand does not name) beside them: the installed
+# colibri finds esc_brushless_motor there without COLIBRI_PLUGIN_PATH and ignores
+# the malpica copy (no conflict with its own).
+set(beside "${WORK_DIR}/beside")
+file(MAKE_DIRECTORY "${beside}")
+file(COPY "${example}/stand_with_custom_motor.urdf" "${plugin_lib}"
+          "${prefix}/lib/colibri/plugins/libcolibri_malpica_dc_motor.so" DESTINATION "${beside}")
+run("installed colibri plugins of the copied stand" ${without_path} "${colibri}" plugins
+    "${beside}/stand_with_custom_motor.urdf")
+set(listing "${last_output}")
+foreach(want "only for the models it names: esc_brushless_motor\\]"
+             "esc_brushless_motor  \\(esc_brushless_motor 1\\.0\\.0, [^)]*beside/libcolibri_esc_brushless_motor\\.so\\)"
+             "found: the description's folder"
+             "ignored: [^\n]*beside/libcolibri_malpica_dc_motor\\.so")
+  if(NOT listing MATCHES "${want}")
+    message(FATAL_ERROR "colibri plugins of the copied stand lacks '${want}':\n${listing}")
+  endif()
+endforeach()
+if(listing MATCHES "error:|CONFLICT")
+  message(FATAL_ERROR "the ignored malpica copy conflicts:\n${listing}")
+endif()
+run("installed colibri trim of the copied stand" ${without_path} "${colibri}" trim
+    "${beside}/stand_with_custom_motor.urdf" --target rotor1.rpm=2500 --out "${WORK_DIR}/beside_trim")
+if(NOT last_output MATCHES "trim converged")
+  message(FATAL_ERROR "the stand beside its plugin did not trim:\n${last_output}\n${last_error}")
 endif()
 
 # Without COLIBRI_PLUGIN_PATH the model is not found, and the error says where it looked.

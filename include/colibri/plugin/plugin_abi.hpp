@@ -7,8 +7,9 @@
 /// its ABI version, a stamp of everything that could silently corrupt memory
 /// across the boundary — the sizes and alignments of the C++ types passed
 /// (`Block`, `ceres::Jet`, which changes alignment with flags such as -march,
-/// `PropulsionConfig`, `EvalContext`), the Eigen and Ceres versions and the
-/// compiler — and a table of models, each with its parameters and a factory.
+/// `PropulsionConfig`, `EvalContext`, `PropulsionModel`), the Eigen and Ceres
+/// versions and the compiler — and a table of models, each with its
+/// parameters, the input it reads (dimension and range) and a factory.
 /// The host loads a library only if the stamp equals its own.
 ///
 /// Plugin authors do not write this by hand: see register_plugin.hpp.
@@ -24,7 +25,10 @@
 /// Bumped whenever the manifest or the types crossing the boundary change.
 /// 2: PropulsionModel takes a DriveInertia (J r² and s J r) and declares
 ///    `<name>.drive_momentum`, which the rotor reads (geared drives).
-#define COLIBRI_PLUGIN_ABI_VERSION 2
+/// 3: every model of the manifest declares its input (ColibriPluginModel::input,
+///    a PropulsionInputSpec: name, dimension, range); the stamp carries
+///    sizeof(PropulsionModel).
+#define COLIBRI_PLUGIN_ABI_VERSION 3
 #define COLIBRI_PLUGIN_ENTRY_NAME "colibri_plugin_manifest_v1"
 
 extern "C" {
@@ -39,6 +43,8 @@ struct ColibriPluginModel {
   colibri::Block* (*create)(const colibri::PropulsionConfig* config, char* error, int error_size);
   /// Destroys an object `create` returned (inside the plugin that made it).
   void (*destroy)(colibri::Block* block);
+  /// The input the model reads: default signal name, dimension, physical range.
+  colibri::PropulsionInputSpec input;
 };
 
 /// The ABI stamp: compared field by field with the host's own.
@@ -47,6 +53,7 @@ struct ColibriPluginStamp {
   uint32_t block_size, block_align;
   uint32_t jet_size, jet_align;
   uint32_t config_size, context_size, model_size;
+  uint32_t propulsion_model_size;
   int32_t eigen_world, eigen_major, eigen_minor;
   int32_t ceres_major, ceres_minor;
   char compiler[64];
@@ -77,6 +84,7 @@ inline ColibriPluginStamp MakeStamp() {
   s.config_size = sizeof(PropulsionConfig);
   s.context_size = sizeof(EvalContext);
   s.model_size = sizeof(ColibriPluginModel);
+  s.propulsion_model_size = sizeof(colibri::PropulsionModel);
   s.eigen_world = EIGEN_WORLD_VERSION;
   s.eigen_major = EIGEN_MAJOR_VERSION;
   s.eigen_minor = EIGEN_MINOR_VERSION;

@@ -10,6 +10,11 @@
 /// A model class derives from colibri::PropulsionModel, is constructible from
 /// `const colibri::PropulsionConfig&`, and has a static member
 /// `static const std::vector<colibri::PropulsionParamSpec>& Parameters();`.
+/// It may declare the input it reads with a static member
+/// `static colibri::PropulsionInputSpec Input();` (e.g. `return
+/// colibri::ThrottleInput();` for a dimensionless throttle in [0, 1]); a class
+/// without one reads a voltage of any value (`colibri::VoltageInput()`), so
+/// that models written before the declaration existed compile unchanged.
 /// The macro defines the library's only exported symbol. Exceptions thrown by a
 /// model's constructor are caught inside the plugin and reported by the host.
 
@@ -42,11 +47,33 @@ void DestroyModel(Block* block) {
   delete static_cast<Model*>(block);
 }
 
+// Whether Model declares `static PropulsionInputSpec Input()`.
+template <class Model, class = void>
+struct DeclaresInput : std::false_type {};
+template <class Model>
+struct DeclaresInput<Model, std::void_t<decltype(Model::Input())>> : std::true_type {};
+
+template <class Model>
+PropulsionInputSpec ModelInput() {
+  if constexpr (DeclaresInput<Model>::value) {
+    static_assert(std::is_same<std::decay_t<decltype(Model::Input())>, PropulsionInputSpec>::value,
+                  "a colibri plugin model's Input() must return colibri::PropulsionInputSpec");
+    return Model::Input();
+  } else {
+    return VoltageInput();
+  }
+}
+
 template <class Model>
 ColibriPluginModel MakeModel(const char* name, const char* description) {
   const auto& p = Model::Parameters();
-  return {name, description, p.data(), static_cast<int>(p.size()), &CreateModel<Model>,
-          &DestroyModel<Model>};
+  return {name,
+          description,
+          p.data(),
+          static_cast<int>(p.size()),
+          &CreateModel<Model>,
+          &DestroyModel<Model>,
+          ModelInput<Model>()};
 }
 
 }  // namespace colibri::internal

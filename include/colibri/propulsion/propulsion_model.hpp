@@ -6,7 +6,8 @@
 ///
 /// Every propulsion model owns `<name>.omega` [rad/s] first (more states may
 /// follow, e.g. an armature current), reads its input signal (by default
-/// `<name>.voltage`: a mixer effector, a pilot input or a parameter) and
+/// `<name>.<input>`, `<name>.voltage` for a model that declares no
+/// PropulsionInputSpec: a mixer effector, a pilot input or a parameter) and
 /// `<rotor>.torque` (Q_A ≥ 0, the rotor's algebraic state), and owns two
 /// parameters that describe its own spinning parts (a motor of inertia J
 /// turning at r Ω, r the gear ratio, in the sense s = ±1 relative to the rotor:
@@ -37,6 +38,7 @@
 /// Models are written against this class and loaded from shared-library
 /// plugins (colibri/plugin/register_plugin.hpp, docs/plugins.md) or linked in.
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -55,6 +57,45 @@ struct PropulsionParamSpec {
   double default_value;
   const char* description;
 };
+
+/// The input a propulsion model reads: its name, dimension and physical range.
+/// A model declares it with a static member `static PropulsionInputSpec Input();`
+/// (register_plugin.hpp puts it in the plugin's manifest); a model that declares
+/// none reads a voltage of any value (`VoltageInput()`), as every model did
+/// before the declaration existed. The description parser uses it for the unit
+/// of the mixer effector that drives the input (docs/plugins.md), the limits of
+/// that effector (which must lie within [min, max] and default to it), and the
+/// unit of the aircraft input when no effector drives it.
+///
+/// A plain aggregate of C types: it crosses the plugin boundary as it is.
+struct PropulsionInputSpec {
+  /// The default input signal is "<block>.<name>" (a description's `input=`
+  /// names another), e.g. "voltage", "throttle", "current_command".
+  const char* name;
+  Dimension dimension;  ///< kVoltage, kCurrent, kNone (dimensionless: a throttle), ...
+  double min;           ///< lower end of the physical range [SI], -infinity if none
+  double max;           ///< upper end [SI], +infinity if none
+  const char* description;  ///< one line, e.g. "ESC throttle command"
+};
+
+/// A voltage input "<block>.voltage" in [min, max] V (unbounded by default):
+/// what a model that declares no input reads.
+inline PropulsionInputSpec VoltageInput(double min = -std::numeric_limits<double>::infinity(),
+                                        double max = std::numeric_limits<double>::infinity(),
+                                        const char* description = "input voltage") {
+  return {"voltage", Dimension::kVoltage, min, max, description};
+}
+/// A dimensionless throttle "<block>.throttle" in [0, 1] (0 off, 1 full).
+inline PropulsionInputSpec ThrottleInput(
+    const char* description = "throttle command, 0 (off) to 1 (full)") {
+  return {"throttle", Dimension::kNone, 0.0, 1.0, description};
+}
+/// A current command "<block>.current_command" in [min, max] A.
+inline PropulsionInputSpec CurrentInput(double min = -std::numeric_limits<double>::infinity(),
+                                        double max = std::numeric_limits<double>::infinity(),
+                                        const char* description = "commanded current") {
+  return {"current_command", Dimension::kCurrent, min, max, description};
+}
 
 /// The drive's own spinning parts as the speed equation and the rotor see them
 /// (see above). Both are configured values: a trim that frees J, r or the
@@ -83,7 +124,10 @@ struct PropulsionConfig {
   std::string load_torque;
   double rotor_inertia = 0.0; ///< I_r of that rotor [kg m²]
   double omega_nominal = 0.0; ///< rad/s: initial value and scale of Ω
-  std::string input;          ///< input signal; empty means "<name>.voltage"
+  /// Input signal. Empty: "<name>.<input name>" of the model's declared
+  /// PropulsionInputSpec when created through a PluginRegistry (which fills it
+  /// in), "<name>.voltage" when the model is constructed directly.
+  std::string input;
   std::map<std::string, double> params;  ///< SI values by parameter name
   std::string where;          ///< "file:line: <element>" of the declaration, if any
 

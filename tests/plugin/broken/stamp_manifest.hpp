@@ -16,7 +16,7 @@ template <class Alter>
 const ColibriPluginManifest* MakeManifest(Alter alter) {
   static const ColibriPluginModel models[] = {
       {"broken_stamp_model", "never created: the stamp is wrong", nullptr, 0, &NeverCreate,
-       &NeverDestroy}};
+       &NeverDestroy, colibri::VoltageInput()}};
   static const ColibriPluginManifest manifest = [&] {
     ColibriPluginManifest m{};
     m.stamp = colibri::internal::MakeStamp();
