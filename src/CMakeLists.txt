@@ -16,6 +16,7 @@ add_library(colibri
   solvers/simulate.cpp
   solvers/eigen_linear_solver.cpp
   io/results.cpp
+  io/mat_files.cpp
   description/units.cpp
   description/urdf_reader.cpp
   description/parse_aircraft.cpp

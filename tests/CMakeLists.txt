@@ -27,6 +27,9 @@ foreach(src IN LISTS colibri_test_sources)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endforeach()
 
+# Result files (JSON, MAT): extra libraries and the scipy/h5py round trip.
+add_subdirectory(io)
+
 # The installed package: install this build to a scratch prefix, then configure,
 # build and run examples/host_app against it, outside the build tree.
 add_test(NAME install.host_app_builds_against_installed_tree

@@ -1,95 +1,158 @@
+// JSON result files (trim.json, linear_model.json) through nlohmann-json, and
+// the linear model's CSV files. The MAT-files are in mat_files.cpp. The file
+// formats are documented in docs/results.md.
+
 #include "colibri/io/results.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <limits>
+#include <map>
+#include <set>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "colibri/blocks/blade_element_rotor.hpp"
 #include "colibri/blocks/disk_rotor.hpp"
 #include "colibri/blocks/mixer.hpp"
 #include "colibri/blocks/rigid_body.hpp"
+#include "colibri/blocks/rotor_block.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/propulsion/propulsion_model.hpp"
 #include "colibri/solvers/periodic.hpp"
+#include "colibri/version.hpp"
 
 namespace colibri {
 namespace {
 
-std::string Quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
+// Written in insertion order (the order below is the order in the file);
+// read with the plain json type, whose objects are looked up by key.
+using OrderedJson = nlohmann::ordered_json;
+using Json = nlohmann::json;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// JSON has no NaN or infinity: a non-finite number is written as null.
+OrderedJson Num(double v) { return std::isfinite(v) ? OrderedJson(v) : OrderedJson(nullptr); }
+
+OrderedJson Header(const char* schema, int version) {
+  OrderedJson j = OrderedJson::object();
+  j["schema"] = schema;
+  j["schema_version"] = version;
+  j["colibri_version"] = kVersion;
+  return j;
 }
 
-std::string Num(double v) {
-  if (!std::isfinite(v)) return "null";  // JSON has no NaN or Inf
-  std::ostringstream os;
-  os << std::setprecision(17) << v;
-  return os.str();
-}
-
-std::ofstream Open(const std::string& path) {
+void WriteFile(const OrderedJson& j, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw ConfigError("cannot write '" + path + "'");
-  return out;
+  // Invalid UTF-8 in a string (a message quoting a file) is replaced, not fatal.
+  out << j.dump(2, ' ', false, OrderedJson::error_handler_t::replace) << '\n';
+  if (!out) throw ConfigError("error while writing '" + path + "'");
 }
 
-void Matrix(std::ostream& os, const Eigen::MatrixXd& m) {
-  os << '[';
+OrderedJson Names(const std::vector<std::string>& v) {
+  OrderedJson a = OrderedJson::array();
+  for (const auto& s : v) a.push_back(s);
+  return a;
+}
+
+OrderedJson Rows(const Eigen::MatrixXd& m) {
+  OrderedJson a = OrderedJson::array();
   for (long i = 0; i < m.rows(); ++i) {
-    os << (i ? ",\n    [" : "\n    [");
-    for (long j = 0; j < m.cols(); ++j) os << (j ? ", " : "") << Num(m(i, j));
-    os << ']';
+    OrderedJson row = OrderedJson::array();
+    for (long j = 0; j < m.cols(); ++j) row.push_back(Num(m(i, j)));
+    a.push_back(std::move(row));
   }
-  os << (m.rows() ? "\n  ]" : "]");
+  return a;
 }
 
-void Names(std::ostream& os, const std::vector<std::string>& v) {
-  os << '[';
-  for (size_t i = 0; i < v.size(); ++i) os << (i ? ", " : "") << Quote(v[i]);
-  os << ']';
+// What trim.json needs to know about a rotor block beyond its states and
+// outputs: its radius, the body it reads (density at the body's altitude,
+// RotorBlock::HubMotion) and its coaxial partner.
+struct RotorGeometry {
+  double radius = std::numeric_limits<double>::quiet_NaN();
+  std::string body;
+  const CoaxialConfig* coaxial = nullptr;
+};
+
+bool GeometryOf(const Block& b, RotorGeometry* g) {
+  if (const auto* d = dynamic_cast<const DiskRotor*>(&b)) {
+    *g = {d->config().radius, d->config().body, &d->config().inflow.coaxial};
+    return true;
+  }
+  if (const auto* e = dynamic_cast<const BladeElementRotor*>(&b)) {
+    *g = {e->config().radius, e->config().body, &e->config().inflow.coaxial};
+    return true;
+  }
+  return false;
 }
 
 }  // namespace
 
+double FigureOfMerit(double thrust, double power, double density, double disk_area) {
+  const double rho_a = density * disk_area;
+  if (!(std::isfinite(thrust) && std::isfinite(power) && std::isfinite(rho_a)) || thrust <= 0.0 ||
+      power <= 0.0 || rho_a <= 0.0)
+    return std::numeric_limits<double>::quiet_NaN();
+  return thrust * std::sqrt(thrust) / (std::sqrt(2.0 * rho_a) * power);
+}
+
 void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& path) {
-  std::ofstream os = Open(path);
+  const OperatingPoint& op = t.op;
   // Individual-blade rotors: outputs averaged over each rotor's revolution.
-  const Eigen::VectorXd y = RevolutionAveragedOutputs(ac, t.op);
-  os << "{\n  \"converged\": " << (t.converged ? "true" : "false")
-     << ",\n  \"residual_norm\": " << Num(t.residual_norm)
-     << ",\n  \"iterations\": " << t.iterations << ",\n  \"seconds\": " << Num(t.seconds)
-     << ",\n  \"message\": " << Quote(t.message) << ",\n  \"unknowns\": {";
-  for (size_t k = 0; k < t.unknown_names.size(); ++k)
-    os << (k ? ",\n    " : "\n    ") << Quote(t.unknown_names[k]) << ": "
-       << Num(t.unknowns[static_cast<long>(k)]);
-  os << "\n  },\n  \"states\": {";
-  for (int i = 0; i < ac.num_states(); ++i)
-    os << (i ? ",\n    " : "\n    ") << Quote(ac.state(i).name) << ": " << Num(t.op.x[i]);
-  os << "\n  },\n  \"inputs\": {";
-  for (int i = 0; i < ac.num_inputs(); ++i)
-    os << (i ? ", " : "") << Quote(ac.input(i).name) << ": " << Num(t.op.u[i]);
-  os << "},\n  \"periodic\": {\"harmonics\": " << t.op.periodic_harmonics << ", \"coefficients\": {";
-  const std::vector<std::string> coef = PeriodicCoefficientNames(ac, t.op.periodic_harmonics);
-  for (long k = 0; k < t.op.periodic.size() && k < static_cast<long>(coef.size()); ++k)
-    os << (k ? ",\n    " : "\n    ") << Quote(coef[static_cast<size_t>(k)]) << ": "
-       << Num(t.op.periodic[k]);
-  os << "}";
-  for (int c : ac.clocks())
-    os << ", " << Quote(ac.state(c).name + " rate") << ": " << Num(t.op.xdot[c]);
-  os << "},\n  \"effectors\": {";
-  bool first = true;
+  const Eigen::VectorXd y = RevolutionAveragedOutputs(ac, op);
+  const std::vector<std::string> coef = PeriodicCoefficientNames(ac, op.periodic_harmonics);
+  // The revolution mean of a state: its constant harmonic (".h0") when it is
+  // periodic and the point carries harmonics, else its value.
+  auto mean_state = [&](int i) {
+    if (ac.clock_of(i) >= 0 && op.periodic.size() == static_cast<long>(coef.size())) {
+      const auto it = std::find(coef.begin(), coef.end(), ac.state(i).name + ".h0");
+      if (it != coef.end()) return op.periodic[it - coef.begin()];
+    }
+    return op.x[i];
+  };
+
+  OrderedJson j = Header(kTrimSchema, kTrimSchemaVersion);
+  j["converged"] = t.converged;
+  j["residual_norm"] = Num(t.residual_norm);
+  j["iterations"] = t.iterations;
+  j["seconds"] = Num(t.seconds);
+  j["message"] = t.message;
+  OrderedJson unknowns = OrderedJson::object();
+  for (size_t k = 0; k < t.unknown_names.size() && static_cast<long>(k) < t.unknowns.size(); ++k)
+    unknowns[t.unknown_names[k]] = Num(t.unknowns[static_cast<long>(k)]);
+  j["unknowns"] = std::move(unknowns);
+  OrderedJson states = OrderedJson::object(), xdot = OrderedJson::object();
+  for (int i = 0; i < ac.num_states(); ++i) {
+    states[ac.state(i).name] = Num(op.x[i]);
+    xdot[ac.state(i).name] = Num(op.xdot.size() == op.x.size() ? op.xdot[i] : 0.0);
+  }
+  j["states"] = std::move(states);
+  j["state_derivatives"] = std::move(xdot);
+  OrderedJson free = OrderedJson::object();
+  for (const auto& [name, value] : t.free_derivatives) free[name] = Num(value);
+  j["free_derivatives"] = std::move(free);
+  OrderedJson inputs = OrderedJson::object();
+  for (int i = 0; i < ac.num_inputs(); ++i) inputs[ac.input(i).name] = Num(op.u[i]);
+  j["inputs"] = std::move(inputs);
+  OrderedJson params = OrderedJson::object();
+  for (int q = 0; q < ac.num_params(); ++q) params[ac.param(q).name] = Num(op.p[q]);
+  j["parameters"] = std::move(params);
+
+  OrderedJson periodic = OrderedJson::object();
+  periodic["harmonics"] = op.periodic_harmonics;
+  OrderedJson coefficients = OrderedJson::object();
+  for (long k = 0; k < op.periodic.size() && k < static_cast<long>(coef.size()); ++k)
+    coefficients[coef[static_cast<size_t>(k)]] = Num(op.periodic[k]);
+  periodic["coefficients"] = std::move(coefficients);
+  for (int c : ac.clocks()) periodic[ac.state(c).name + " rate"] = Num(op.xdot[c]);
+  j["periodic"] = std::move(periodic);
+
+  OrderedJson effectors = OrderedJson::object();
   double mass = 0.0;
   for (int b = 0; b < ac.num_blocks(); ++b) {
     if (const auto* body = dynamic_cast<const RigidBody*>(&ac.block(b))) mass += body->config().mass;
@@ -99,90 +162,469 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
     if (!dynamic_cast<const Mixer*>(&ac.block(b))) continue;
     for (int i = 0; i < ac.block(b).num_states(); ++i) {
       const int s = ac.state_offset(b) + i;
-      os << (first ? "\n    " : ",\n    ") << Quote(ac.state(s).name) << ": " << Num(t.op.x[s]);
-      first = false;
+      effectors[ac.state(s).name] = Num(op.x[s]);
     }
   }
-  os << "\n  },\n  \"rotors\": [";
-  first = true;
+  j["effectors"] = std::move(effectors);
+
+  // Rotors: blocks of any model with thrust and torque states and the rotor
+  // outputs. Density and disk area from the models whose geometry is known.
+  struct RotorTotals {
+    double thrust, power, density, area;
+  };
+  std::map<std::string, RotorTotals> by_name;
+  OrderedJson rotors = OrderedJson::array();
+  double shaft_power = 0.0;
   for (int b = 0; b < ac.num_blocks(); ++b) {
     const std::string& n = ac.block(b).name();
-    // Rotor blocks of any model: thrust and torque states, rotor outputs.
     if (ac.FindState(n + ".thrust") < 0 || ac.FindOutput(n + ".ct_over_sigma") < 0) continue;
-    auto out = [&](const char* k) { return Num(y[ac.OutputIndex(n + "." + k)]); };
-    os << (first ? "\n    {" : ",\n    {") << "\"name\": " << Quote(n) << ", \"omega\": " << out("omega")
-       << ", \"rpm\": " << out("rpm") << ", \"thrust\": " << Num(t.op.x[ac.StateIndex(n + ".thrust")])
-       << ", \"torque\": " << Num(t.op.x[ac.StateIndex(n + ".torque")]) << ", \"power\": " << out("power")
-       << ", \"ct\": " << out("ct") << ", \"cp\": " << out("cp")
-       << ", \"ct_over_sigma\": " << out("ct_over_sigma") << '}';
-    first = false;
+    auto out = [&](const char* k) { return y[ac.OutputIndex(n + "." + k)]; };
+    RotorGeometry g;
+    double rho = std::numeric_limits<double>::quiet_NaN(), area = rho;
+    if (GeometryOf(ac.block(b), &g)) {
+      area = kPi * g.radius * g.radius;
+      const int iz = ac.FindState(g.body + ".z");
+      if (iz >= 0) rho = ac.environment().Density(op.x[iz]);
+    }
+    const double thrust_mean = mean_state(ac.StateIndex(n + ".thrust"));
+    const double power = out("power");
+    OrderedJson r = OrderedJson::object();
+    r["name"] = n;
+    r["omega"] = Num(out("omega"));
+    r["rpm"] = Num(out("rpm"));
+    r["thrust"] = Num(op.x[ac.StateIndex(n + ".thrust")]);
+    r["torque"] = Num(op.x[ac.StateIndex(n + ".torque")]);
+    r["power"] = Num(power);
+    r["ct"] = Num(out("ct"));
+    r["cp"] = Num(out("cp"));
+    r["ct_over_sigma"] = Num(out("ct_over_sigma"));
+    r["mean_thrust"] = Num(thrust_mean);
+    r["density"] = Num(rho);
+    r["disk_area"] = Num(area);
+    r["figure_of_merit"] = Num(FigureOfMerit(thrust_mean, power, rho, area));
+    rotors.push_back(std::move(r));
+    shaft_power += power;
+    by_name[n] = {thrust_mean, power, rho, area};
   }
-  os << "\n  ],\n  \"motors\": [";
-  first = true;
+  j["rotors"] = std::move(rotors);
+
+  // Coaxial pairs, upper rotor first (each rotor of a pair names the other).
+  OrderedJson pairs = OrderedJson::array();
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    RotorGeometry g;
+    if (!GeometryOf(ac.block(b), &g) || !g.coaxial || g.coaxial->partner.empty() ||
+        !g.coaxial->upper)
+      continue;
+    const auto up = by_name.find(ac.block(b).name()), lo = by_name.find(g.coaxial->partner);
+    if (up == by_name.end() || lo == by_name.end()) continue;
+    const double thrust = up->second.thrust + lo->second.thrust;
+    const double power = up->second.power + lo->second.power;
+    OrderedJson p = OrderedJson::object();
+    p["upper"] = up->first;
+    p["lower"] = lo->first;
+    p["thrust"] = Num(thrust);
+    p["power"] = Num(power);
+    // Leishman & Ananthan (2008): the pair's total thrust on one disk's area.
+    p["figure_of_merit"] = Num(FigureOfMerit(thrust, power, up->second.density, up->second.area));
+    pairs.push_back(std::move(p));
+  }
+  j["coaxial_pairs"] = std::move(pairs);
+
+  OrderedJson motors = OrderedJson::array();
+  double electrical = 0.0;
+  std::vector<std::string> with_electrical, without_electrical;
   for (int b = 0; b < ac.num_blocks(); ++b) {
     const auto* m = dynamic_cast<const PropulsionModel*>(&ac.block(b));
     if (!m) continue;
-    os << (first ? "\n    {" : ",\n    {") << "\"name\": " << Quote(m->name())
-       << ", \"model\": " << Quote(m->type_name()) << ", \"rotor\": " << Quote(m->config().rotor)
-       << ", \"omega\": " << Num(t.op.x[ac.StateIndex(m->OmegaName())]);
+    OrderedJson e = OrderedJson::object();
+    e["name"] = m->name();
+    e["model"] = m->type_name();
+    e["rotor"] = m->config().rotor;
+    e["omega"] = Num(op.x[ac.StateIndex(m->OmegaName())]);
     const int o = ac.output_offset(b);
-    for (int k = 0; k < m->num_outputs(); ++k) {
-      std::string key = m->outputs()[k].name.substr(m->name().size() + 1);
-      os << ", " << Quote(key) << ": " << Num(y[o + k]);
+    for (int k = 0; k < m->num_outputs(); ++k)
+      e[m->outputs()[k].name.substr(m->name().size() + 1)] = Num(y[o + k]);
+    motors.push_back(std::move(e));
+    const int pe = ac.FindOutput(m->name() + ".electrical_power");
+    if (pe >= 0) {
+      electrical += y[pe];
+      with_electrical.push_back(m->name());
+    } else {
+      without_electrical.push_back(m->name());
     }
-    os << '}';
-    first = false;
   }
-  os << "\n  ],\n  \"active_limits\": ";
-  Names(os, t.active_limits);
-  os << ",\n  \"mass\": " << Num(mass) << ",\n  \"weight\": " << Num(mass * ac.environment().gravity)
-     << "\n}\n";
+  j["motors"] = std::move(motors);
+
+  OrderedJson totals = OrderedJson::object();
+  totals["shaft_power"] = Num(shaft_power);
+  totals["electrical_power"] =
+      with_electrical.empty() ? OrderedJson(nullptr) : Num(electrical);
+  totals["electrical_power_of"] = Names(with_electrical);
+  totals["motors_without_electrical_power"] = Names(without_electrical);
+  j["totals"] = std::move(totals);
+
+  j["active_limits"] = Names(t.active_limits);
+  j["mass"] = Num(mass);
+  j["weight"] = Num(mass * ac.environment().gravity);
+  WriteFile(j, path);
 }
 
 void WriteLinearModelJson(const Aircraft& ac, const LinearModel& lm, const std::string& path) {
-  std::ofstream os = Open(path);
-  os << "{\n  \"states\": ";
-  Names(os, lm.states);
-  os << ",\n  \"inputs\": ";
-  Names(os, lm.inputs);
-  os << ",\n  \"outputs\": ";
-  Names(os, lm.outputs);
-  os << ",\n  \"A\": ";
-  Matrix(os, lm.A);
-  os << ",\n  \"B\": ";
-  Matrix(os, lm.B);
-  os << ",\n  \"C\": ";
-  Matrix(os, lm.C);
-  os << ",\n  \"D\": ";
-  Matrix(os, lm.D);
-  os << ",\n  \"eigenvalues\": [";
-  for (size_t k = 0; k < lm.modes.size(); ++k) {
-    const Mode& m = lm.modes[k];
-    os << (k ? ",\n    {" : "\n    {") << "\"re\": " << Num(m.eigenvalue.real())
-       << ", \"im\": " << Num(m.eigenvalue.imag()) << ", \"frequency\": " << Num(m.frequency)
-       << ", \"damping\": " << Num(m.damping) << ", \"dominant_states\": ";
-    Names(os, m.dominant_states);
-    os << '}';
+  OrderedJson j = Header(kLinearModelSchema, kLinearModelSchemaVersion);
+  j["states"] = Names(lm.states);
+  j["inputs"] = Names(lm.inputs);
+  j["outputs"] = Names(lm.outputs);
+  j["A"] = Rows(lm.A);
+  j["B"] = Rows(lm.B);
+  j["C"] = Rows(lm.C);
+  j["D"] = Rows(lm.D);
+  OrderedJson eig = OrderedJson::array();
+  for (const Mode& m : lm.modes) {
+    OrderedJson e = OrderedJson::object();
+    e["re"] = Num(m.eigenvalue.real());
+    e["im"] = Num(m.eigenvalue.imag());
+    e["frequency"] = Num(m.frequency);
+    e["damping"] = Num(m.damping);
+    e["dominant_states"] = Names(m.dominant_states);
+    eig.push_back(std::move(e));
   }
-  os << "\n  ],\n  \"trim\": {\"states\": {";
-  for (int i = 0; i < ac.num_states(); ++i)
-    os << (i ? ", " : "") << Quote(ac.state(i).name) << ": " << Num(lm.op.x[i]);
-  os << "}, \"inputs\": {";
-  for (int i = 0; i < ac.num_inputs(); ++i)
-    os << (i ? ", " : "") << Quote(ac.input(i).name) << ": " << Num(lm.op.u[i]);
-  os << "}}\n}\n";
+  j["eigenvalues"] = std::move(eig);
+  OrderedJson trim = OrderedJson::object(), states = OrderedJson::object(),
+              inputs = OrderedJson::object();
+  for (int i = 0; i < ac.num_states() && i < lm.op.x.size(); ++i)
+    states[ac.state(i).name] = Num(lm.op.x[i]);
+  for (int i = 0; i < ac.num_inputs() && i < lm.op.u.size(); ++i)
+    inputs[ac.input(i).name] = Num(lm.op.u[i]);
+  trim["states"] = std::move(states);
+  trim["inputs"] = std::move(inputs);
+  j["trim"] = std::move(trim);
+  WriteFile(j, path);
 }
+
+// ----- readers ---------------------------------------------------------------
+
+namespace {
+
+// A JSON pointer's reference token (RFC 6901: '~' → "~0", '/' → "~1").
+std::string Token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+std::string Kind(const Json& v) {
+  switch (v.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::object: return "an object";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::binary: return "binary data";
+    case Json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+// Reads one JSON file; every error names the file and the key's JSON pointer.
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {
+    std::ifstream in(path_);
+    if (!in) throw ConfigError(path_ + ": cannot open the file");
+    try {
+      root_ = Json::parse(in);
+    } catch (const Json::parse_error& e) {
+      // e.what() is "[json.exception.parse_error.101] parse error at line L, column C: ..."
+      std::string what = e.what();
+      const size_t at = what.find("] ");
+      throw ConfigError(path_ + ": not valid JSON: " +
+                        (at == std::string::npos ? what : what.substr(at + 2)));
+    }
+    if (!root_.is_object()) Fail("", "expected a JSON object at the top level, got " + Kind(root_));
+  }
+
+  [[noreturn]] void Fail(const std::string& pointer, const std::string& what) const {
+    throw ConfigError(path_ + ": " + (pointer.empty() ? "" : pointer + ": ") + what);
+  }
+
+  const Json& root() const { return root_; }
+
+  /// The schema line: the file is a `schema` file of a version this code reads.
+  void CheckSchema(const char* schema, int version, const char* rerun) const {
+    if (!root_.contains("schema"))
+      Fail("", std::string("no \"schema\" key: not a colibri result file, or one written by "
+                           "colibri 0.1, which wrote none (expected \"schema\": \"") +
+                   schema + "\"); " + rerun + " to write a current one");
+    const std::string s = String(root_["schema"], "/schema");
+    if (s != schema)
+      Fail("/schema", std::string("expected \"") + schema + "\", got \"" + s + "\"");
+    const long v = Integer(Member(root_, "", "schema_version"), "/schema_version");
+    if (v > version)
+      Fail("/schema_version",
+           "version " + std::to_string(v) + " was written by a newer colibri (" +
+               VersionOfWriter() + "); this colibri (" + kVersion + ") reads version " +
+               std::to_string(version));
+    if (v < 1) Fail("/schema_version", "expected a version >= 1, got " + std::to_string(v));
+  }
+
+  std::string VersionOfWriter() const {
+    const auto it = root_.find("colibri_version");
+    return it != root_.end() && it->is_string() ? it->get<std::string>() : "unknown version";
+  }
+
+  const Json& Member(const Json& obj, const std::string& at, const std::string& key) const {
+    const auto it = obj.find(key);
+    if (it == obj.end()) Fail(at + "/" + Token(key), "missing");
+    return *it;
+  }
+  const Json& Object(const Json& v, const std::string& at) const {
+    if (!v.is_object()) Fail(at, "expected an object, got " + Kind(v));
+    return v;
+  }
+  const Json& Array(const Json& v, const std::string& at) const {
+    if (!v.is_array()) Fail(at, "expected an array, got " + Kind(v));
+    return v;
+  }
+  double Number(const Json& v, const std::string& at) const {
+    if (!v.is_number()) Fail(at, "expected a number, got " + Kind(v));
+    return v.get<double>();
+  }
+  /// A number, or null for a non-finite one (read as NaN).
+  double NumberOrNull(const Json& v, const std::string& at) const {
+    return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : Number(v, at);
+  }
+  long Integer(const Json& v, const std::string& at) const {
+    if (v.is_number_integer()) return v.get<long>();
+    if (v.is_number_float()) {
+      const double d = v.get<double>();
+      if (std::isfinite(d) && d == std::floor(d) && std::abs(d) < 1e15) return static_cast<long>(d);
+    }
+    Fail(at, "expected an integer, got " + (v.is_number() ? v.dump() : Kind(v)));
+  }
+  std::string String(const Json& v, const std::string& at) const {
+    if (!v.is_string()) Fail(at, "expected a string, got " + Kind(v));
+    return v.get<std::string>();
+  }
+  bool Bool(const Json& v, const std::string& at) const {
+    if (!v.is_boolean()) Fail(at, "expected true or false, got " + Kind(v));
+    return v.get<bool>();
+  }
+  std::vector<std::string> Strings(const Json& v, const std::string& at) const {
+    std::vector<std::string> out;
+    const Json& a = Array(v, at);
+    for (size_t k = 0; k < a.size(); ++k) out.push_back(String(a[k], at + "/" + std::to_string(k)));
+    return out;
+  }
+
+ private:
+  std::string path_;
+  Json root_;
+};
+
+bool IsBodyOrRotorState(const Aircraft& ac, int i) {
+  const Block& b = ac.block(ac.state_block(i));
+  return dynamic_cast<const RigidBody*>(&b) || dynamic_cast<const RotorBlock*>(&b);
+}
+
+}  // namespace
+
+TrimFile ReadTrimJson(const Aircraft& ac, const std::string& path, const TrimReadOptions& opt) {
+  const Reader r(path);
+  r.CheckSchema(kTrimSchema, kTrimSchemaVersion, "re-run the trim (colibri trim ...)");
+  const Json& root = r.root();
+  TrimFile f;
+  f.op = ac.DefaultOperatingPoint();
+  OperatingPoint& op = f.op;
+  f.colibri_version = r.String(r.Member(root, "", "colibri_version"), "/colibri_version");
+  f.converged = r.Bool(r.Member(root, "", "converged"), "/converged");
+  f.message = r.String(r.Member(root, "", "message"), "/message");
+
+  // The index `found` (>= 0), or an error at `at` with the aircraft's message
+  // for the unknown name (`explain` throws it, naming the nearest names).
+  auto known = [&](int found, const std::string& at, auto&& explain) {
+    if (found >= 0) return found;
+    try {
+      explain();
+    } catch (const ConfigError& e) {
+      r.Fail(at, e.what());
+    }
+    r.Fail(at, "not a name of this aircraft");
+  };
+  auto state_index = [&](const std::string& name, const std::string& at) {
+    return known(ac.FindState(name), at, [&] { ac.StateIndex(name); });
+  };
+
+  std::vector<char> have(static_cast<size_t>(ac.num_states()), 0);
+  const Json& states = r.Object(r.Member(root, "", "states"), "/states");
+  for (const auto& [name, value] : states.items()) {
+    const std::string at = "/states/" + Token(name);
+    const int i = state_index(name, at);
+    op.x[i] = r.Number(value, at);
+    have[static_cast<size_t>(i)] = 1;
+  }
+  std::map<int, double> free;
+  const Json& fd = r.Object(r.Member(root, "", "free_derivatives"), "/free_derivatives");
+  for (const auto& [name, value] : fd.items()) {
+    const std::string at = "/free_derivatives/" + Token(name);
+    free[state_index(name, at)] = r.Number(value, at);
+  }
+  for (const auto& [i, value] : free) f.free_derivatives.emplace_back(ac.state(i).name, value);
+
+  const Json& xdot = r.Object(r.Member(root, "", "state_derivatives"), "/state_derivatives");
+  for (const auto& [name, value] : xdot.items()) {
+    const std::string at = "/state_derivatives/" + Token(name);
+    const int i = state_index(name, at);
+    if (!have[static_cast<size_t>(i)])
+      r.Fail(at, "a derivative for a state that /states does not have");
+    op.xdot[i] = r.Number(value, at);
+  }
+  for (int i = 0; i < ac.num_states(); ++i) {
+    const std::string& n = ac.state(i).name;
+    if (have[static_cast<size_t>(i)]) {
+      if (!xdot.contains(n)) r.Fail("/state_derivatives/" + Token(n), "missing");
+      continue;
+    }
+    // A state the file does not have (TrimReadOptions).
+    const std::string at = "/states/" + Token(n);
+    const bool listed = free.count(i) > 0 || std::find(opt.allow_missing.begin(),
+                                                       opt.allow_missing.end(),
+                                                       n) != opt.allow_missing.end();
+    if (IsBodyOrRotorState(ac, i))
+      r.Fail(at, "missing; a state of the rigid body or of a rotor is always required (is the "
+                 "file a trim of another aircraft?)");
+    if (!listed)
+      r.Fail(at, "missing; only a state the trim left drifting (listed in /free_derivatives, or "
+                 "allowed by the caller) may be left out, and then takes its declared initial "
+                 "value");
+    op.x[i] = ac.state(i).initial;
+    op.xdot[i] = free.count(i) ? free.at(i) : 0.0;
+    f.defaulted_states.push_back(n);
+  }
+
+  const Json& inputs = r.Object(r.Member(root, "", "inputs"), "/inputs");
+  for (const auto& [name, value] : inputs.items()) {
+    const std::string at = "/inputs/" + Token(name);
+    const int i = known(ac.FindInput(name), at, [&] { ac.InputIndex(name); });
+    op.u[i] = r.Number(value, at);
+  }
+  for (int i = 0; i < ac.num_inputs(); ++i)
+    if (!inputs.contains(ac.input(i).name)) r.Fail("/inputs/" + Token(ac.input(i).name), "missing");
+
+  const Eigen::VectorXd p0 = op.p;
+  const Json& params = r.Object(r.Member(root, "", "parameters"), "/parameters");
+  for (const auto& [name, value] : params.items()) {
+    const std::string at = "/parameters/" + Token(name);
+    const int q = known(ac.FindParam(name), at, [&] { ac.ParamIndex(name); });
+    op.p[q] = r.Number(value, at);
+  }
+  for (int q = 0; q < ac.num_params(); ++q) {
+    const std::string& n = ac.param(q).name;
+    if (!params.contains(n)) r.Fail("/parameters/" + Token(n), "missing");
+    if (op.p[q] != p0[q]) f.changed_parameters.push_back(n);
+  }
+
+  // The periodic orbit's harmonics (the blade states above are its point at ψ0).
+  const Json& periodic = r.Object(r.Member(root, "", "periodic"), "/periodic");
+  const long h = r.Integer(r.Member(periodic, "/periodic", "harmonics"), "/periodic/harmonics");
+  const Json& coefficients =
+      r.Object(r.Member(periodic, "/periodic", "coefficients"), "/periodic/coefficients");
+  if (!ac.periodic()) {
+    if (!coefficients.empty())
+      r.Fail("/periodic/coefficients",
+             "has blade harmonics, but this aircraft has no individual-blade rotors (is the file "
+             "a trim of another aircraft?)");
+  } else {
+    if (h < 0 || h > 1000)
+      r.Fail("/periodic/harmonics", "expected 0 to 1000 harmonics, got " + std::to_string(h));
+    const std::vector<std::string> names = PeriodicCoefficientNames(ac, static_cast<int>(h));
+    op.periodic_harmonics = static_cast<int>(h);
+    op.periodic = Eigen::VectorXd::Zero(static_cast<long>(names.size()));
+    std::map<std::string, long> index;
+    for (size_t k = 0; k < names.size(); ++k) index[names[k]] = static_cast<long>(k);
+    for (const auto& [name, value] : coefficients.items()) {
+      const std::string at = "/periodic/coefficients/" + Token(name);
+      const auto it = index.find(name);
+      if (it == index.end())
+        r.Fail(at, "not a harmonic coefficient of this aircraft's periodic states with " +
+                       std::to_string(h) + " harmonics");
+      op.periodic[it->second] = r.Number(value, at);
+    }
+    for (const auto& n : names)
+      if (!coefficients.contains(n))
+        r.Fail("/periodic/coefficients/" + Token(n),
+               "missing (an aircraft with individual-blade rotors needs every harmonic of its "
+               "periodic trim)");
+  }
+  return f;
+}
+
+LinearModel ReadLinearModelJson(const std::string& path) {
+  const Reader r(path);
+  r.CheckSchema(kLinearModelSchema, kLinearModelSchemaVersion,
+                "re-run the linearization (colibri linearize ...)");
+  const Json& root = r.root();
+  LinearModel lm;
+  lm.states = r.Strings(r.Member(root, "", "states"), "/states");
+  lm.inputs = r.Strings(r.Member(root, "", "inputs"), "/inputs");
+  lm.outputs = r.Strings(r.Member(root, "", "outputs"), "/outputs");
+  auto matrix = [&](const char* key, size_t rows, size_t cols, const char* shape) {
+    const std::string at = std::string("/") + key;
+    const Json& a = r.Array(r.Member(root, "", key), at);
+    if (a.size() != rows)
+      r.Fail(at, "expected " + std::to_string(rows) + " rows (" + shape + "), got " +
+                     std::to_string(a.size()));
+    Eigen::MatrixXd m(static_cast<long>(rows), static_cast<long>(cols));
+    for (size_t i = 0; i < rows; ++i) {
+      const std::string ai = at + "/" + std::to_string(i);
+      const Json& row = r.Array(a[i], ai);
+      if (row.size() != cols)
+        r.Fail(ai, "expected " + std::to_string(cols) + " columns (" + shape + "), got " +
+                       std::to_string(row.size()));
+      for (size_t k = 0; k < cols; ++k)
+        m(static_cast<long>(i), static_cast<long>(k)) =
+            r.NumberOrNull(row[k], ai + "/" + std::to_string(k));
+    }
+    return m;
+  };
+  const size_t n = lm.states.size(), m = lm.inputs.size(), p = lm.outputs.size();
+  lm.A = matrix("A", n, n, "states x states");
+  lm.B = matrix("B", n, m, "states x inputs");
+  lm.C = matrix("C", p, n, "outputs x states");
+  lm.D = matrix("D", p, m, "outputs x inputs");
+  const Json& eig = r.Array(r.Member(root, "", "eigenvalues"), "/eigenvalues");
+  for (size_t k = 0; k < eig.size(); ++k) {
+    const std::string at = "/eigenvalues/" + std::to_string(k);
+    const Json& e = r.Object(eig[k], at);
+    Mode mode;
+    mode.eigenvalue = {r.NumberOrNull(r.Member(e, at, "re"), at + "/re"),
+                       r.NumberOrNull(r.Member(e, at, "im"), at + "/im")};
+    mode.frequency = r.NumberOrNull(r.Member(e, at, "frequency"), at + "/frequency");
+    mode.damping = r.NumberOrNull(r.Member(e, at, "damping"), at + "/damping");
+    mode.dominant_states =
+        r.Strings(r.Member(e, at, "dominant_states"), at + "/dominant_states");
+    lm.modes.push_back(std::move(mode));
+  }
+  return lm;
+}
+
+// ----- CSV -------------------------------------------------------------------
 
 void WriteLinearModelCsv(const LinearModel& lm, const std::string& prefix) {
   auto write = [&](const char* name, const Eigen::MatrixXd& m, const std::vector<std::string>& rows,
                    const std::vector<std::string>& cols) {
-    std::ofstream os = Open(prefix + "_" + name + ".csv");
+    const std::string path = prefix + "_" + name + ".csv";
+    std::ofstream os(path);
+    if (!os) throw ConfigError("cannot write '" + path + "'");
     os << name;
     for (const auto& c : cols) os << ',' << c;
-    os << '\n';
+    os << '\n' << std::setprecision(17);
     for (long r = 0; r < m.rows(); ++r) {
       os << rows[static_cast<size_t>(r)];
-      for (long c = 0; c < m.cols(); ++c) os << ',' << Num(m(r, c));
+      for (long c = 0; c < m.cols(); ++c) os << ',' << m(r, c);  // nan, inf as the C library spells them
       os << '\n';
     }
   };
@@ -190,101 +632,6 @@ void WriteLinearModelCsv(const LinearModel& lm, const std::string& prefix) {
   write("B", lm.B, lm.states, lm.inputs);
   write("C", lm.C, lm.outputs, lm.states);
   write("D", lm.D, lm.outputs, lm.inputs);
-}
-
-namespace {
-
-// MATLAB Level 5 MAT-file writer (MathWorks, "MAT-File Format", 2021):
-// 128-byte header, then one miMATRIX element per variable, each sub-element
-// padded to 8 bytes, little-endian.
-class MatWriter {
- public:
-  explicit MatWriter(const std::string& path) : os_(Open(path)) {
-    std::string text = "MATLAB 5.0 MAT-file, written by colibri";
-    text.resize(116, ' ');
-    os_.write(text.data(), 116);
-    const char subsys[8] = {0};
-    os_.write(subsys, 8);
-    const uint16_t version = 0x0100;
-    os_.write(reinterpret_cast<const char*>(&version), 2);
-    os_.write("IM", 2);  // endian indicator as written on a little-endian host
-  }
-  void Matrix(const std::string& name, const Eigen::MatrixXd& m) {
-    std::string body;
-    Flags(&body, 6);  // mxDOUBLE_CLASS
-    Dims(&body, static_cast<int32_t>(m.rows()), static_cast<int32_t>(m.cols()));
-    Name(&body, name);
-    std::string data(static_cast<size_t>(m.size()) * 8, '\0');
-    long k = 0;
-    for (long c = 0; c < m.cols(); ++c)
-      for (long r = 0; r < m.rows(); ++r, ++k) std::memcpy(&data[static_cast<size_t>(k) * 8], &m(r, c), 8);
-    Element(&body, 9, data);  // miDOUBLE
-    Write(body);
-  }
-  void Names(const std::string& name, const std::vector<std::string>& names) {
-    size_t width = 0;
-    for (const auto& n : names) width = std::max(width, n.size());
-    std::string body;
-    Flags(&body, 4);  // mxCHAR_CLASS
-    Dims(&body, static_cast<int32_t>(names.size()), static_cast<int32_t>(width));
-    Name(&body, name);
-    std::string data(names.size() * width * 2, '\0');
-    size_t k = 0;
-    for (size_t c = 0; c < width; ++c)
-      for (size_t r = 0; r < names.size(); ++r, ++k) {
-        const uint16_t ch = c < names[r].size() ? static_cast<unsigned char>(names[r][c]) : ' ';
-        std::memcpy(&data[k * 2], &ch, 2);
-      }
-    Element(&body, 4, data);  // miUINT16
-    Write(body);
-  }
-
- private:
-  static void Raw32(std::string* s, int32_t v) {
-    char b[4];
-    std::memcpy(b, &v, 4);
-    s->append(b, 4);
-  }
-  static void Element(std::string* s, int32_t type, const std::string& data) {
-    Raw32(s, type);
-    Raw32(s, static_cast<int32_t>(data.size()));
-    s->append(data);
-    s->append((8 - data.size() % 8) % 8, '\0');
-  }
-  static void Flags(std::string* s, int32_t cls) {
-    std::string d;
-    Raw32(&d, cls);
-    Raw32(&d, 0);
-    Element(s, 6, d);  // miUINT32
-  }
-  static void Dims(std::string* s, int32_t rows, int32_t cols) {
-    std::string d;
-    Raw32(&d, rows);
-    Raw32(&d, cols);
-    Element(s, 5, d);  // miINT32
-  }
-  static void Name(std::string* s, const std::string& name) { Element(s, 1, name); }  // miINT8
-  void Write(const std::string& body) {
-    std::string head;
-    Raw32(&head, 14);  // miMATRIX
-    Raw32(&head, static_cast<int32_t>(body.size()));
-    os_.write(head.data(), static_cast<std::streamsize>(head.size()));
-    os_.write(body.data(), static_cast<std::streamsize>(body.size()));
-  }
-  std::ofstream os_;
-};
-
-}  // namespace
-
-void WriteLinearModelMat(const LinearModel& lm, const std::string& path) {
-  MatWriter w(path);
-  w.Matrix("A", lm.A);
-  w.Matrix("B", lm.B);
-  w.Matrix("C", lm.C);
-  w.Matrix("D", lm.D);
-  w.Names("states", lm.states);
-  w.Names("inputs", lm.inputs);
-  w.Names("outputs", lm.outputs);
 }
 
 }  // namespace colibri

@@ -179,7 +179,9 @@ TEST(Cli, LinearizeWritesTheModel) {
   EXPECT_EQ(Slurp(out / "linear_model_C.csv").substr(0, 2), "C,");
   // The effector form has the four rotor speeds as inputs.
   ASSERT_EQ(Cli("linearize " + kQuad + " --inputs effectors --out " + out.string()).status, 0);
-  EXPECT_NE(Slurp(out / "linear_model.json").find("\"inputs\": [\"rotor1.omega\""), std::string::npos);
+  const colibri::LinearModel eff = colibri::ReadLinearModelJson((out / "linear_model.json").string());
+  ASSERT_FALSE(eff.inputs.empty());
+  EXPECT_EQ(eff.inputs[0], "rotor1.omega");
 }
 
 TEST(Cli, IndividualBladeRotorsTrimSimulateAndLinearize) {
@@ -194,9 +196,11 @@ TEST(Cli, IndividualBladeRotorsTrimSimulateAndLinearize) {
   ASSERT_EQ(t.status, 0) << t.out;
   EXPECT_NE(t.out.find("revolution"), std::string::npos) << t.out;
   const std::string j = Slurp(out / "trim.json");
-  for (const char* key : {"\"periodic\": {\"harmonics\": 3", "\"rotor2.beta_1.c3\"", "\"rotor1.psi rate\"",
-                          "\"name\": \"rotor2\""})
+  for (const char* key : {"\"rotor2.beta_1.c3\"", "\"rotor1.psi rate\"", "\"name\": \"rotor2\""})
     EXPECT_NE(j.find(key), std::string::npos) << key;
+  EXPECT_EQ(colibri::ReadTrimJson(*colibri::LoadAircraft(stand), (out / "trim.json").string())
+                .op.periodic_harmonics,
+            3);
   const CliRun s = Cli("simulate " + stand + " --initial " + (out / "trim.json").string() +
                        " --duration 0.05 --rate 1000 --out " + out.string());
   ASSERT_EQ(s.status, 0) << s.out;
@@ -206,7 +210,8 @@ TEST(Cli, IndividualBladeRotorsTrimSimulateAndLinearize) {
   ASSERT_EQ(l.status, 0) << l.out;
   // Quasi-static rotors with the clocks dropped leave the motor speed, the
   // only differential state with dynamics of its own (report eq. (6)).
-  EXPECT_NE(Slurp(out / "linear_model.json").find("\"states\": [\"motor2.omega\"]"), std::string::npos)
+  EXPECT_EQ(colibri::ReadLinearModelJson((out / "linear_model.json").string()).states,
+            std::vector<std::string>{"motor2.omega"})
       << Slurp(out / "linear_model.json").substr(0, 200);
   // Bad periodic options are command-line errors with the accepted forms.
   const CliRun bad = Cli("trim " + stand + " --averaging sometimes --out " + out.string());
