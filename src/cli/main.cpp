@@ -251,7 +251,6 @@ void Help(const std::string& command) {
   }
 }
 
-// Reads the "states" and "inputs" objects of a trim.json written by colibri.
 // The starting point of `simulate --initial`: a trim.json read by the library
 // (colibri/io/results.hpp), saying what it took from elsewhere.
 colibri::OperatingPoint ReadInitial(const colibri::Aircraft& ac, const std::string& path) {

@@ -90,6 +90,7 @@ def read_csv(path):
 
 def check_history(ref, time, x, xdot, u, y, names, what):
     n = len(ref["time"])
+    # write_result_files.cpp: 0.5 s at 0.05 s intervals, samples 0, 0.05, ..., 0.5.
     check(n == 11, f"{what}: the reference has 11 samples")
     equal(time, np.array(ref["time"]).reshape(n, 1), f"{what} time")
     for key, value in (("x", x), ("xdot", xdot), ("u", u), ("y", y)):

@@ -451,7 +451,7 @@ TEST(TrimJsonTotals, NoElectricalPowerWithoutMotorsThatHaveOne) {
   EXPECT_EQ(j.at("totals").at("electrical_power_of"), json::array());
   EXPECT_EQ(j.at("totals").at("motors_without_electrical_power"), json::array());
   EXPECT_EQ(j.at("coaxial_pairs"), json::array());
-  EXPECT_EQ(j.at("rotors").size(), 4u);
+  EXPECT_EQ(j.at("rotors").size(), 4u);  // rotor1 … rotor4 of quadrotor.urdf
 }
 
 TEST(FigureOfMerit, ClosedFormAndWhereItHasNoMeaning) {
