@@ -20,6 +20,7 @@
 #include "colibri/blocks/mixer.hpp"
 #include "colibri/blocks/rigid_body.hpp"
 #include "colibri/blocks/rotor_block.hpp"
+#include "colibri/blocks/sas.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/propulsion/propulsion_model.hpp"
 #include "colibri/solvers/periodic.hpp"
@@ -521,10 +522,22 @@ TrimFile ReadTrimJson(const Aircraft& ac, const std::string& path, const TrimRea
     const int q = known(ac.FindParam(name), at, [&] { ac.ParamIndex(name); });
     op.p[q] = r.Number(value, at);
   }
+  // A SAS's references <sas>.ref.<state> hold the trim's states by design
+  // (StoreSasReferences): not worth naming as changed.
+  std::vector<char> sas_reference(static_cast<size_t>(ac.num_params()), 0);
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    const auto* sas = dynamic_cast<const Sas*>(&ac.block(b));
+    if (!sas) continue;
+    for (int k = 0; k < sas->num_params(); ++k) {
+      const int q = ac.param_offset(b) + k;
+      if (ac.param(q).name.rfind(sas->name() + ".ref.", 0) == 0)
+        sas_reference[static_cast<size_t>(q)] = 1;
+    }
+  }
   for (int q = 0; q < ac.num_params(); ++q) {
     const std::string& n = ac.param(q).name;
     if (!params.contains(n)) r.Fail("/parameters/" + Token(n), "missing");
-    if (op.p[q] != p0[q]) f.changed_parameters.push_back(n);
+    if (op.p[q] != p0[q] && !sas_reference[static_cast<size_t>(q)]) f.changed_parameters.push_back(n);
   }
 
   // The periodic orbit's harmonics (the blade states above are its point at ψ0).

@@ -157,6 +157,25 @@ TEST(TrimJson, ParametersTheTrimChangedAreReadAndNamed) {
   EXPECT_EQ(f.changed_parameters, std::vector<std::string>{"m_up.Ke"});
 }
 
+TEST(TrimJson, SasReferencesAreNotNamedAsChanged) {
+  // The example quadrotor has a SAS; its trim stores the trimmed attitude and
+  // rates as the SAS's references (SPEC §4), which then differ from the
+  // description's defaults without being worth a note.
+  auto ac = LoadAircraft(std::string(COLIBRI_SOURCE_DIR) + "/examples/quadrotor/quadrotor.urdf");
+  const TrimResult t = Trim(*ac, TrimSpec{});
+  const fs::path p = Scratch("sas") / "trim.json";
+  WriteTrimJson(*ac, t, p.string());
+  const TrimFile f = ReadTrimJson(*ac, p.string());
+  const Eigen::VectorXd p0 = ac->DefaultParams();
+  int differing = 0;
+  for (int q = 0; q < ac->num_params(); ++q) {
+    EXPECT_EQ(f.op.p[q], t.op.p[q]) << ac->param(q).name;
+    if (ac->param(q).name.rfind("sas.ref.", 0) == 0 && t.op.p[q] != p0[q]) ++differing;
+  }
+  EXPECT_GT(differing, 0) << "the test needs a SAS reference that the trim changed";
+  EXPECT_TRUE(f.changed_parameters.empty()) << f.changed_parameters.front();
+}
+
 // ----- one test per class of bad file ----------------------------------------
 
 TEST(TrimJsonErrors, NotJson) {

@@ -67,6 +67,8 @@ struct TrimFile {
   std::vector<std::string> defaulted_states;
   /// Parameters whose value in the file differs from the aircraft's (solved
   /// by the trim, or set on its command line); op.p holds the file's values.
+  /// A SAS's references (`<sas>.ref.<state>`, the trim's states by design)
+  /// are not listed.
   std::vector<std::string> changed_parameters;
   bool converged = false;        ///< as the trim reported it
   std::string message;           ///< the trim's message
