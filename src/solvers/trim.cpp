@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -16,7 +18,9 @@
 namespace colibri {
 namespace {
 
-enum class Kind { kState, kInput, kParam };
+// kDerivative: ẋ of a state named in TrimSpec::free_derivatives (index = its
+// state), solved from that state's own row while the state is held.
+enum class Kind { kState, kInput, kParam, kDerivative };
 struct Unknown {
   Kind kind;
   int index;
@@ -43,6 +47,7 @@ struct Problem {
   std::vector<Target> targets;
   bool any_output_target = false;
   int climb_row = -1;  // body.z row dropped when the climb rate is free
+  std::vector<int> free_derivative_states;  // TrimSpec::free_derivatives, as state indices
 
   int num_equations() const { return static_cast<int>(rows.size() + targets.size()); }
   int num_unknowns() const { return static_cast<int>(unknowns.size()); }
@@ -54,6 +59,7 @@ struct Problem {
         case Kind::kState: op->x[u.index] = y[k]; break;
         case Kind::kInput: op->u[u.index] = y[k]; break;
         case Kind::kParam: op->p[u.index] = y[k]; break;
+        case Kind::kDerivative: op->xdot[u.index] = y[k]; break;
       }
     }
   }
@@ -139,6 +145,7 @@ class TrimCost final : public ceres::CostFunction {
       case Kind::kState: return j.dx(row, u.index);
       case Kind::kInput: return j.du(row, u.index);
       case Kind::kParam: return j.dp(row, u.index);
+      case Kind::kDerivative: return j.dxdot(row, u.index);
     }
     return 0.0;
   }
@@ -157,8 +164,106 @@ class TrimCost final : public ceres::CostFunction {
   mutable SystemJacobians j_, h_, d_omega_;
 };
 
+// Reports each solver iteration to TrimSpec::progress: the iteration number
+// and ‖ε‖∞ at the iterate (one extra residual evaluation per iteration, only
+// when a callback is set; Ceres keeps the iterate in the user's array because
+// update_state_every_iteration is on).
+template <class Sys>
+class ProgressReporter final : public ceres::IterationCallback {
+ public:
+  ProgressReporter(const ProgressCallback& cb, const TrimCost<Sys>& cost, const double* y,
+                   int num_residuals, double tolerance)
+      : cb_(cb), cost_(cost), y_(y), res_(num_residuals), tolerance_(tolerance) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    char line[120];
+    if (cost_.Eval(y_, res_.data(), nullptr))
+      std::snprintf(line, sizeof(line), "iteration %d, |eps|inf %.3g (tolerance %.3g)",
+                    s.iteration, res_.lpNorm<Eigen::Infinity>(), tolerance_);
+    else
+      std::snprintf(line, sizeof(line), "iteration %d, the model cannot be evaluated here",
+                    s.iteration);
+    cb_({Problem<Sys>::kPeriodic ? "periodic trim" : "trim", -1.0, line, false});
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const ProgressCallback& cb_;
+  const TrimCost<Sys>& cost_;
+  const double* y_;
+  Eigen::VectorXd res_;
+  double tolerance_;
+};
+
 bool Contains(const std::vector<std::string>& v, const std::string& s) {
   return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+// The unit of the time derivative of a quantity in `unit`.
+std::string RateUnit(const std::string& unit) {
+  if (unit.empty() || unit == "-") return "1/s";
+  if (unit.size() > 2 && unit.compare(unit.size() - 2, 2, "/s") == 0) return unit + "^2";
+  return unit + "/s";
+}
+
+// The unknown that stands for ẋ of state `state` (TrimResult::unknown_names).
+std::string DerivativeName(const std::string& state) { return "d/dt(" + state + ")"; }
+
+// TrimSpec::free_derivatives as state indices of `ac`, each checked: a
+// differential state of its own coordinates (not periodic, not a clock), not
+// also freed, fixed or a target, listed once.
+template <class Sys>
+std::vector<int> FreeDerivativeStates(const Sys& ac, const TrimSpec& spec, bool free_body) {
+  std::vector<int> out;
+  for (const auto& name : spec.free_derivatives) {
+    const std::string what = "Trim: free derivative '" + name + "': ";
+    int i = ac.FindState(name);
+    if constexpr (std::is_same_v<Sys, HarmonicSystem>) {
+      const Aircraft& full = ac.aircraft();
+      const int fi = full.FindState(name);
+      if (i < 0 && fi >= 0) i = -2;  // a blade state: no coordinate of its own
+      if (i == -2 || (i >= 0 && ac.is_periodic_coordinate(i))) {
+        const std::string clock = fi >= 0 ? full.state(fi).clock : std::string();
+        throw ConfigError(what + "the state is periodic in the azimuth" +
+                          (clock.empty() ? std::string() : " of clock '" + clock + "'") +
+                          " (a blade or rotor state): a periodic trim represents it by its "
+                          "harmonics, so its derivative is not a constant it could leave free; "
+                          "only states shared by the whole aircraft qualify");
+      }
+    }
+    if (i < 0) {
+      if (ac.FindInput(name) >= 0)
+        throw ConfigError(what + "it is a pilot input, not a state; a free derivative names a "
+                                 "differential state");
+      if (ac.FindParam(name) >= 0)
+        throw ConfigError(what + "it is a parameter, not a state; a free derivative names a "
+                                 "differential state");
+      throw ConfigError(what + "no state has that name");
+    }
+    const StateSpec& s = ac.state(i);
+    if (s.azimuth_clock)
+      throw ConfigError(what + "it is an azimuth clock: its derivative is its rotor's speed, "
+                               "which the periodic trim takes from the clock's own row");
+    if (!ac.is_differential(i))
+      throw ConfigError(what + "it is an algebraic state: F has no derivative of it to leave "
+                               "free");
+    if (Contains(spec.fixed, name))
+      throw ConfigError(what + "it is also fixed; a free derivative already holds the state "
+                               "at its guess");
+    if (Contains(spec.free, name))
+      throw ConfigError(what + "it is also freed (an unknown); a free derivative holds the "
+                               "state at its guess");
+    for (const auto& t : spec.targets)
+      if (t.first == name)
+        throw ConfigError(what + "it is also a target; a free derivative holds the state at "
+                                 "its guess");
+    if (spec.free_climb_rate && free_body && name == spec.body + ".z")
+      throw ConfigError(what + "free_climb_rate already leaves the climb rate free (it drops "
+                               "that row); use one or the other");
+    if (std::find(out.begin(), out.end(), i) != out.end())
+      throw ConfigError(what + "listed twice");
+    out.push_back(i);
+  }
+  return out;
 }
 
 template <class Sys>
@@ -245,6 +350,11 @@ Problem<Sys> Setup(const Sys& ac, const TrimSpec& spec, const OperatingPoint& st
       given.push_back(i);
       clock_rows.push_back(i);
     }
+  p.free_derivative_states = FreeDerivativeStates(ac, spec, free_body);
+  // Each such state is held at its guess (it leaves the unknowns, as with
+  // `fixed`); its ẋ joins them, after the inputs, solved from its own row.
+  for (int i : p.free_derivative_states)
+    if (std::find(given.begin(), given.end(), i) == given.end()) given.push_back(i);
   for (int i = 0; i < ac.num_states(); ++i) {
     if (std::find(given.begin(), given.end(), i) != given.end()) continue;
     const StateSpec& s = ac.state(i);
@@ -265,6 +375,10 @@ Problem<Sys> Setup(const Sys& ac, const TrimSpec& spec, const OperatingPoint& st
     p.unknowns.push_back({Kind::kParam, i, f, -std::numeric_limits<double>::infinity(),
                           std::numeric_limits<double>::infinity()});
   }
+  for (int i : p.free_derivative_states)
+    p.unknowns.push_back({Kind::kDerivative, i, DerivativeName(ac.state(i).name),
+                          -std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity()});
   int dropped_row = -1;
   if (spec.free_climb_rate) {
     if (!free_body)
@@ -323,8 +437,14 @@ std::string Describe(const Sys& ac, const TrimSpec& spec, const OperatingPoint& 
     if (!unknown) os << ' ' << ac.state(i).name << '=' << p.base.x[i];
   }
   os << "\nxdot_trim:";
+  const auto& fd = p.free_derivative_states;
   for (int i = 0; i < ac.num_states(); ++i)
-    if (p.base.xdot[i] != 0.0) os << ' ' << ac.state(i).name << '=' << p.base.xdot[i];
+    if (p.base.xdot[i] != 0.0 && std::find(fd.begin(), fd.end(), i) == fd.end())
+      os << ' ' << ac.state(i).name << '=' << p.base.xdot[i];
+  if (!fd.empty()) {
+    os << "\nfree derivatives (" << fd.size() << "):";
+    for (int i : fd) os << ' ' << ac.state(i).name;
+  }
   os << '\n';
   return os.str();
 }
@@ -400,9 +520,13 @@ TrimResult TrimImpl(const Sys& sys, const Aircraft& ac, const TrimSpec& spec,
   std::vector<double> y(p.num_unknowns());
   for (int k = 0; k < p.num_unknowns(); ++k) {
     const Unknown& u = p.unknowns[k];
-    double v = u.kind == Kind::kState ? p.base.x[u.index]
-                                      : (u.kind == Kind::kInput ? p.base.u[u.index]
-                                                                : p.base.p[u.index]);
+    double v = 0.0;
+    switch (u.kind) {
+      case Kind::kState: v = p.base.x[u.index]; break;
+      case Kind::kInput: v = p.base.u[u.index]; break;
+      case Kind::kParam: v = p.base.p[u.index]; break;
+      case Kind::kDerivative: v = p.base.xdot[u.index]; break;  // the condition's ẋ_trim
+    }
     y[k] = std::min(std::max(v, u.lower), u.upper);
   }
   ceres::Problem problem;
@@ -425,6 +549,13 @@ TrimResult TrimImpl(const Sys& sys, const Aircraft& ac, const TrimSpec& spec,
   opt.logging_type = ceres::SILENT;
   opt.minimizer_progress_to_stdout = false;
   opt.num_threads = 1;
+  std::unique_ptr<ProgressReporter<Sys>> reporter;
+  if (spec.progress) {
+    reporter = std::make_unique<ProgressReporter<Sys>>(spec.progress, *cost, y.data(),
+                                                       p.num_equations(), spec.tolerance);
+    opt.callbacks.push_back(reporter.get());
+    opt.update_state_every_iteration = true;
+  }
   ceres::Solver::Summary summary;
   ceres::Solve(opt, &problem, &summary);
 
@@ -443,6 +574,8 @@ TrimResult TrimImpl(const Sys& sys, const Aircraft& ac, const TrimSpec& spec,
                                std::sin(ph) * std::cos(th) * res.op.x[iu + 1] +
                                std::cos(ph) * std::cos(th) * res.op.x[iu + 2];
   }
+  for (int i : p.free_derivative_states)
+    res.free_derivatives.emplace_back(sys.state(i).name, res.op.xdot[i]);
   res.residuals.resize(p.num_equations());
   const bool ok = cost->Eval(y.data(), res.residuals.data(), nullptr);
   StoreSas(ac, sys, &res.op);
@@ -468,6 +601,12 @@ TrimResult TrimImpl(const Sys& sys, const Aircraft& ac, const TrimSpec& spec,
       os << "; limits active:";
       for (const auto& a : res.active_limits) os << ' ' << a;
     }
+    if (!res.free_derivatives.empty()) {
+      os << "; free derivatives:";
+      for (const auto& [name, v] : res.free_derivatives)
+        os << ' ' << DerivativeName(name) << " = " << v << ' '
+           << RateUnit(sys.state(sys.FindState(name)).unit);
+    }
   } else {
     os << "trim did not converge: |eps|inf = " << res.residual_norm << " > tolerance "
        << spec.tolerance << " after " << res.iterations << " iterations (Ceres: "
@@ -487,6 +626,12 @@ TrimResult TrimImpl(const Sys& sys, const Aircraft& ac, const TrimSpec& spec,
     }
   }
   res.message = os.str();
+  if (spec.progress) {
+    std::ostringstream done;
+    done << (res.converged ? "converged" : "did not converge") << ", |eps|inf "
+         << res.residual_norm << " after " << res.iterations << " iterations";
+    spec.progress({Problem<Sys>::kPeriodic ? "periodic trim" : "trim", 1.0, done.str(), true});
+  }
   if (!res.converged && spec.throw_on_failure) throw SolverError(res.message);
   return res;
 }

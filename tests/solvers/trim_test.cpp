@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -752,6 +753,322 @@ TEST(TrimSas, ReferencesAreTheTrimmedStatesAndEngagementIsKept) {
   for (int k = 1; k <= 4; ++k)
     EXPECT_NEAR(X(*ac, r.op, Rotor(k) + ".omega"), X(*ac_bare, b.op, Rotor(k) + ".omega"), 1e-5);
   EXPECT_NEAR(X(*ac, r.op, "body.phi"), X(*ac_bare, b.op, "body.phi"), 1e-7);
+}
+
+// ---------------------------------------------------------------------------
+// 7. Free derivatives (TrimSpec::free_derivatives).
+// ---------------------------------------------------------------------------
+
+// A battery's state of charge s (dimensionless, 0…1): a first-order state
+// drained by the current it delivers, Q_c ṡ = −I, with
+//     I = I_0 + Σ_k Q_k Ω_k / (η V)
+// (a constant base current I_0 for the avionics plus the electrical power of
+// each rotor's shaft power Q_k Ω_k at efficiency η, at pack voltage V). Q_k
+// and Ω_k are read by name (a rotor's torque state and its speed, a state or
+// a parameter). Its row cannot vanish at ṡ = 0 while I > 0, and does not
+// depend on s: the state that a trim must leave drifting.
+class Battery final : public Block {
+ public:
+  struct Load {
+    std::string torque, speed;
+  };
+  Battery(std::vector<Load> loads, double capacity, double voltage, double efficiency,
+          double base_current)
+      : Block("battery"), n_(static_cast<int>(loads.size())) {
+    StateSpec s;
+    s.name = "battery.soc";
+    s.unit = "-";
+    s.initial = 0.8;
+    s.scale = 1.0;
+    s.residual_scale = 1e-5;  // 1/s: a typical drain rate (hours per charge)
+    DeclareState(s);
+    DeclareParam({"battery.capacity", "C", capacity, "charge when full"});
+    DeclareParam({"battery.voltage", "V", voltage, "pack voltage"});
+    DeclareParam({"battery.efficiency", "-", efficiency, "motor and ESC efficiency"});
+    DeclareParam({"battery.base_current", "A", base_current, "avionics current"});
+    for (const Load& l : loads) {
+      DeclareRef(l.torque);
+      DeclareRef(l.speed);
+    }
+  }
+  std::string type_name() const override { return "Battery"; }
+  template <typename T>
+  void Residual(const EvalContext&, const LocalView<T>& in, T* r) const {
+    T current = in.p(3);
+    for (int k = 0; k < n_; ++k) current += in.ref(2 * k) * in.ref(2 * k + 1) / (in.p(2) * in.p(1));
+    r[0] = in.xdot(0) + current / in.p(0);
+  }
+  template <typename T>
+  void Outputs(const EvalContext&, const LocalView<T>&, T*) const {}
+  COLIBRI_AUTODIFF_BLOCK()
+  int n_;
+};
+COLIBRI_DEFINE_AUTODIFF_BLOCK(Battery)
+
+// Battery of the tests: 5 Ah = 18000 C, 14.8 V (4 cells), η = 0.8, I_0 = 0.5 A.
+constexpr double kCapacity = 18000.0, kVoltage = 14.8, kEfficiency = 0.8, kBaseCurrent = 0.5;
+
+// The test stand (Stand above) with that battery powering its rotor.
+std::unique_ptr<Aircraft> StandWithBattery(double omega) {
+  auto ac = std::make_unique<Aircraft>();
+  RigidBodyConfig body;
+  body.mass = 1.5;
+  body.inertia = Eigen::Vector3d(0.029, 0.029, 0.055).asDiagonal();
+  body.clamped = true;
+  body.load_sources = {"rotor1"};
+  ac->Add(std::make_unique<RigidBody>(body));
+  DiskRotorConfig rotor = quadrotor::RotorConfig("rotor1", quadrotor::kArm, quadrotor::kArm,
+                                                 RotationSense::kCcw, quadrotor::Options{});
+  rotor.speed = SpeedSource::Constant(omega);
+  ac->Add(std::make_unique<DiskRotor>(rotor));
+  ac->Add(std::make_unique<Battery>(std::vector<Battery::Load>{{"rotor1.torque", "rotor1.omega"}},
+                                    kCapacity, kVoltage, kEfficiency, kBaseCurrent));
+  ac->Finalize();
+  return ac;
+}
+
+TEST(TrimFreeDerivatives, StateOfChargeDrainsAtTheCurrentOverTheCapacity) {
+  auto ac = StandWithBattery(600.0);
+  // Without a free derivative there is no trim: F(battery.soc) = I/Q_c ≠ 0
+  // whatever s is (scaled by 1e-5 1/s: about 17).
+  TrimSpec plain;
+  plain.throw_on_failure = false;
+  const TrimResult fails = Trim(*ac, plain);
+  EXPECT_FALSE(fails.converged);
+  EXPECT_NE(fails.message.find("F(battery.soc)"), std::string::npos) << fails.message;
+
+  TrimSpec spec;
+  spec.free_derivatives = {"battery.soc"};
+  const TrimResult r = Trim(*ac, spec);
+  ASSERT_TRUE(r.converged) << r.message;
+  // The state is held at its guess (the declared 0.8) and its derivative is
+  // an unknown; the problem is square with the state's own row kept.
+  EXPECT_EQ(X(*ac, r.op, "battery.soc"), 0.8);
+  EXPECT_FALSE(Has(r.unknown_names, "battery.soc"));
+  EXPECT_TRUE(Has(r.unknown_names, "d/dt(battery.soc)"));
+  EXPECT_TRUE(Has(r.equation_names, "F(battery.soc)"));
+  EXPECT_EQ(r.unknown_names.size(), r.equation_names.size());
+  // ṡ = −I/Q_c, I = I_0 + Q Ω/(η V) with the trimmed rotor torque Q (the
+  // stand's constant 600 rad/s). The battery row is held to ε · 1e-5 1/s =
+  // 1e-13 1/s of this balance at the trimmed Q; |ṡ| ≈ 1.7e-4 1/s, compared
+  // at 1e-12 1/s.
+  const double q = X(*ac, r.op, "rotor1.torque");
+  EXPECT_GT(q, 0.0);
+  const double current = kBaseCurrent + q * 600.0 / (kEfficiency * kVoltage);
+  const double expected = -current / kCapacity;
+  ASSERT_EQ(r.free_derivatives.size(), 1u);
+  EXPECT_EQ(r.free_derivatives[0].first, "battery.soc");
+  EXPECT_NEAR(r.free_derivatives[0].second, expected, 1e-12);
+  EXPECT_EQ(r.free_derivatives[0].second, Xdot(*ac, r.op, "battery.soc"));  // the same number
+  // The rotor's trim is untouched by the battery (it only reads the rotor):
+  // the thrust and torque of the stand without one, to the trims' 1e-8.
+  auto bare = Stand(600.0);
+  const TrimResult b = Trim(*bare, TrimSpec{});
+  ASSERT_TRUE(b.converged) << b.message;
+  EXPECT_NEAR(q, X(*bare, b.op, "rotor1.torque"), 1e-9);
+  // The trimmed point is consistent: F(ẋ_trim, x, u, p) = 0 with the
+  // reported ẋ, every row to the trim tolerance.
+  EXPECT_LT(ScaledResidualNorm(*ac, r.op), spec.tolerance);
+  // The message and the problem description name it.
+  EXPECT_NE(r.message.find("d/dt(battery.soc) = "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("1/s"), std::string::npos) << r.message;
+  const std::string text = DescribeTrimProblem(*ac, spec);
+  EXPECT_EQ(Listed(text, "free derivatives"), std::vector<std::string>{"battery.soc"}) << text;
+  EXPECT_TRUE(Has(Listed(text, "unknowns"), "d/dt(battery.soc)")) << text;
+  EXPECT_NE(text.find("battery.soc=0.8"), std::string::npos) << text;  // among the given
+}
+
+TEST(TrimFreeDerivatives, ABaseCurrentAloneGivesMinusCurrentOverCapacity) {
+  // A battery that only feeds a 2 A base load, on no airframe at all:
+  // ṡ = −2/18000 = −1/9000 1/s exactly (one linear row; ε · 1e-5 1/s = 1e-13).
+  auto ac = std::make_unique<Aircraft>();
+  ac->Add(std::make_unique<Battery>(std::vector<Battery::Load>{}, kCapacity, kVoltage,
+                                    kEfficiency, 2.0));
+  ac->Finalize();
+  TrimSpec spec;
+  spec.free_derivatives = {"battery.soc"};
+  const TrimResult r = Trim(*ac, spec);
+  ASSERT_TRUE(r.converged) << r.message;
+  ASSERT_EQ(r.free_derivatives.size(), 1u);
+  EXPECT_NEAR(r.free_derivatives[0].second, -1.0 / 9000.0, 1e-13);
+}
+
+TEST(TrimFreeDerivatives, ClimbRateThroughBodyZWithAVerticalSpeedTarget) {
+  // Hover with body.z's derivative free and the vertical body speed given as a
+  // target, w = −2 m/s: ż_d is solved from the kinematic row
+  //     ż_d = −sin θ u + sin φ cos θ v + cos φ cos θ w,
+  // and by the X layout's symmetry u = v = 0 and φ = θ = 0, so ż_d = w = −2 m/s
+  // (a 2 m/s climb). The collective is an unknown (the target's equation
+  // replaces the dropped ż_trim).
+  auto ac = quadrotor::Build();
+  const TrimResult hover = Trim(*ac, TrimSpec{});
+  TrimSpec spec;
+  spec.free_derivatives = {"body.z"};
+  spec.targets = {{"body.w", -2.0}};
+  const TrimResult r = Trim(*ac, spec, &hover.op);
+  ASSERT_TRUE(r.converged) << r.message;
+  // Kinematic row (scale 1 m/s) to 1e-8, target w to 1e-8 · 2e-3, attitude
+  // to ~1e-9 rad: ż_d = −2 m/s to 1e-7.
+  ASSERT_EQ(r.free_derivatives.size(), 1u);
+  EXPECT_NEAR(r.free_derivatives[0].second, -2.0, 1e-7);
+  EXPECT_NEAR(Y(*ac, r.op, "body.climb_rate"), 2.0, 1e-7);
+  EXPECT_EQ(X(*ac, r.op, "body.z"), hover.op.x[ac->StateIndex("body.z")]);  // held
+  EXPECT_LT(ScaledResidualNorm(*ac, r.op), spec.tolerance);
+  // The same climb trimmed as a flight condition (climb_rate = 2 m/s) needs the
+  // same collective: col to ΔΩ/100 with ΔΩ ≈ ε · 620 rad/s → 1e-7; at 1e-6.
+  TrimSpec cond;
+  cond.condition.climb_rate = 2.0;
+  const TrimResult c = Trim(*ac, cond, &hover.op);
+  ASSERT_TRUE(c.converged) << c.message;
+  EXPECT_NEAR(r.op.u[ac->InputIndex("col")], c.op.u[ac->InputIndex("col")], 1e-6);
+}
+
+TEST(TrimFreeDerivatives, FixedCollectiveAboveHoverClimbsAsFreeClimbRateSays) {
+  // The collective fixed 0.2 above hover (+20 rad/s on every rotor) and the
+  // vertical speed left free through body.z's derivative: the aircraft climbs
+  // steadily with ż_d = w (level, by symmetry; body.w is not zero in body
+  // axes), where the rotors carry the weight plus the fuselage drag
+  // ½ ρ V_c² f_z (f_z = 0.02 m², ISA sea level at z = 0). free_climb_rate
+  // reaches the same point another way (it drops F(body.z) instead of adding
+  // an unknown): the two must agree.
+  auto ac = quadrotor::Build();
+  const TrimResult hover = Trim(*ac, TrimSpec{});
+  OperatingPoint guess = hover.op;
+  const int icol = ac->InputIndex("col");
+  guess.u[icol] = hover.op.u[icol] + 0.2;
+  TrimSpec spec;
+  spec.fixed = {"col"};
+  spec.free_derivatives = {"body.z"};
+  const TrimResult r = Trim(*ac, spec, &guess);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_TRUE(Has(r.equation_names, "F(body.z)"));  // kept, unlike free_climb_rate
+  EXPECT_TRUE(Has(r.unknown_names, "d/dt(body.z)"));
+  const double zdot = Xdot(*ac, r.op, "body.z");
+  EXPECT_LT(zdot, -0.1);  // more collective climbs
+  // ż_d = w at level attitude (kinematic row to 1e-8, φ, θ ~1e-9 rad): 1e-7.
+  EXPECT_NEAR(zdot, X(*ac, r.op, "body.w"), 1e-7);
+  EXPECT_NEAR(EarthVelocity(*ac, r.op)[2], zdot, 1e-7);
+  // Vertical force balance: Σ T = m g + ½ ρ ż² f_z (body force row ε m g =
+  // 1.5e-7 N; compared at 1e-6 N).
+  double thrust = 0.0;
+  for (int k = 1; k <= 4; ++k) thrust += X(*ac, r.op, Rotor(k) + ".thrust");
+  EXPECT_NEAR(thrust, 1.5 * ac->environment().gravity + 0.5 * IsaDensity(0.0, 0.0) * zdot * zdot * 0.02,
+              1e-6);
+  EXPECT_LT(ScaledResidualNorm(*ac, r.op), spec.tolerance);
+  // free_climb_rate: both trims hold their rows to 1e-8; the climb rates agree
+  // to ~1e-8 / (∂F/∂V_c) — compared at 1e-6 m/s.
+  TrimSpec other;
+  other.fixed = {"col"};
+  other.free_climb_rate = true;
+  const TrimResult o = Trim(*ac, other, &guess);
+  ASSERT_TRUE(o.converged) << o.message;
+  EXPECT_NEAR(zdot, Xdot(*ac, o.op, "body.z"), 1e-6);
+}
+
+TEST(TrimFreeDerivatives, BadNamesAreConfigErrorsSayingWhy) {
+  auto ac = StandWithBattery(600.0);
+  auto with = [](std::vector<std::string> names) {
+    TrimSpec s;
+    s.free_derivatives = std::move(names);
+    return s;
+  };
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, with({"battery.charge"})), ConfigError,
+                            "'battery.charge'", "no state has that name");
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, with({"rotor1.thrust"})), ConfigError, "'rotor1.thrust'",
+                            "algebraic");
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, with({"battery.voltage"})), ConfigError,
+                            "'battery.voltage'", "parameter, not a state");
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, with({"battery.soc", "battery.soc"})), ConfigError,
+                            "'battery.soc'", "twice");
+  // A clamped body's states are algebraic.
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, with({"body.z"})), ConfigError, "'body.z'", "algebraic");
+  TrimSpec fixed = with({"battery.soc"});
+  fixed.fixed = {"battery.soc"};
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, fixed), ConfigError, "'battery.soc'", "also fixed");
+  TrimSpec freed = with({"battery.soc"});
+  freed.free = {"battery.soc"};
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, freed), ConfigError, "'battery.soc'", "also freed");
+  TrimSpec target = with({"battery.soc"});
+  target.targets = {{"battery.soc", 0.5}};
+  COLIBRI_EXPECT_THROW_WITH(Trim(*ac, target), ConfigError, "'battery.soc'", "also a target");
+  // Describing the problem checks the same.
+  COLIBRI_EXPECT_THROW_WITH(DescribeTrimProblem(*ac, with({"battery.charge"})), ConfigError,
+                            "'battery.charge'");
+
+  auto quad = quadrotor::Build();
+  COLIBRI_EXPECT_THROW_WITH(Trim(*quad, with({"col"})), ConfigError, "'col'",
+                            "pilot input, not a state");
+  TrimSpec climb = with({"body.z"});
+  climb.fixed = {"col"};
+  climb.free_climb_rate = true;
+  COLIBRI_EXPECT_THROW_WITH(Trim(*quad, climb), ConfigError, "'body.z'", "free_climb_rate");
+  // A free derivative adds an unknown: without a matching fixed input or
+  // target the problem is not square, and the count says so (60 + 1).
+  COLIBRI_EXPECT_THROW_WITH(Trim(*quad, with({"body.z"})), ConfigError, "not square",
+                            "61 unknowns", "60 equations");
+}
+
+// ---------------------------------------------------------------------------
+// 8. Progress (TrimSpec::progress).
+// ---------------------------------------------------------------------------
+
+// The iteration number in a report's detail "iteration k, ...", or -1.
+int IterationOf(const ProgressReport& r) {
+  int k = -1;
+  return std::sscanf(r.detail.c_str(), "iteration %d", &k) == 1 ? k : -1;
+}
+
+TEST(TrimProgress, EachIterationIsReportedThenTheEnd) {
+  auto ac = quadrotor::Build();
+  TrimSpec spec;
+  spec.condition.airspeed = 7.0;  // a few iterations from the default guess
+  std::vector<ProgressReport> reports;
+  spec.progress = [&](const ProgressReport& r) { reports.push_back(r); };
+  const TrimResult r = Trim(*ac, spec);
+  ASSERT_TRUE(r.converged) << r.message;
+  // One report per Ceres iteration (0 … iterations: the initial point and
+  // each step), numbered in order, then one `finished` report.
+  ASSERT_EQ(reports.size(), static_cast<size_t>(r.iterations) + 2);
+  for (size_t k = 0; k + 1 < reports.size(); ++k) {
+    EXPECT_EQ(reports[k].task, "trim");
+    EXPECT_FALSE(reports[k].finished);
+    EXPECT_LT(reports[k].fraction, 0.0);  // an iteration count is no fraction
+    EXPECT_EQ(IterationOf(reports[k]), static_cast<int>(k)) << reports[k].detail;
+    EXPECT_NE(reports[k].detail.find("|eps|inf"), std::string::npos) << reports[k].detail;
+  }
+  EXPECT_TRUE(reports.back().finished);
+  EXPECT_EQ(reports.back().task, "trim");
+  EXPECT_EQ(reports.back().fraction, 1.0);
+  EXPECT_NE(reports.back().detail.find("converged"), std::string::npos);
+  // The last iteration's |eps|inf is the result's (same evaluation, printed
+  // with 3 digits: compared at 1 % of it).
+  double last = -1.0;
+  ASSERT_EQ(std::sscanf(reports[reports.size() - 2].detail.c_str(),
+                        "iteration %*d, |eps|inf %lf", &last), 1);
+  EXPECT_NEAR(last, r.residual_norm, 0.01 * r.residual_norm);
+  // Watching changes nothing: the same trim without a callback (null, the
+  // default) gives the same point, bit for bit.
+  spec.progress = nullptr;
+  const TrimResult quiet = Trim(*ac, spec);
+  EXPECT_EQ(quiet.iterations, r.iterations);
+  EXPECT_EQ(quiet.op.x, r.op.x);
+  EXPECT_EQ(quiet.op.u, r.op.u);
+}
+
+TEST(TrimProgress, AFailedTrimStillEndsItsReports) {
+  quadrotor::Options heavy;
+  heavy.mass = 15.0;  // cannot hover within the speed limits (TrimFailure above)
+  auto ac = quadrotor::Build(heavy);
+  TrimSpec spec;
+  int finished = 0;
+  std::string last;
+  spec.progress = [&](const ProgressReport& r) {
+    finished += r.finished ? 1 : 0;
+    last = r.detail;
+  };
+  EXPECT_THROW(Trim(*ac, spec), SolverError);
+  EXPECT_EQ(finished, 1);
+  EXPECT_NE(last.find("did not converge"), std::string::npos) << last;
 }
 
 }  // namespace

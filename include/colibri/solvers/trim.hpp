@@ -43,10 +43,22 @@ struct TrimSpec {
   bool free_climb_rate = false;
   /// States whose derivative the trim leaves free (a battery's state of
   /// charge, fuel, a slowly climbing altitude): the state is held at its
-  /// guess and its derivative becomes an unknown solved from its own row, so
-  /// the problem stays square. Reported in TrimResult::free_derivatives.
+  /// guess (it leaves the unknowns, as with `fixed`) and its derivative ẋ_s
+  /// becomes an unknown, named "d/dt(<state>)" in TrimResult::unknown_names,
+  /// solved from the state's own row of F, so the problem stays square. It
+  /// starts from the condition's ẋ_trim (−climb rate for `<body>.z`, else 0).
+  /// Reported in TrimResult::free_derivatives and in the message. In a
+  /// periodic trim ẋ_s of such a (non-periodic) state is one constant over the
+  /// revolution. ConfigError, naming the state and the reason, for a name that
+  /// is no state, an algebraic state, an azimuth clock, a periodic (blade or
+  /// rotor) state, a state also in `free`, `fixed` or `targets`, `<body>.z`
+  /// together with `free_climb_rate`, or a name listed twice.
   std::vector<std::string> free_derivatives;
-  /// Called after each solver iteration (may be null).
+  /// Called after each solver iteration (task "trim", or "periodic trim" for
+  /// an aircraft with azimuth clocks; fraction −1, detail "iteration k,
+  /// |eps|inf e (tolerance t)"), then once with `finished` (fraction 1,
+  /// converged or not) before Trim returns or throws its SolverError. May be
+  /// null. With a callback each iteration costs one extra residual evaluation.
   ProgressCallback progress;
   /// Aircraft with azimuth clocks (individual-blade rotors): harmonics,
   /// samples per revolution and averaging rule of the periodic trim
@@ -68,8 +80,8 @@ struct TrimResult {
   std::vector<std::string> equation_names;
   Eigen::VectorXd residuals;              ///< scaled, per equation
   std::vector<std::string> active_limits; ///< unknowns at one of their bounds
-  /// The states of TrimSpec::free_derivatives and the derivative each has at
-  /// the trim (SI per second).
+  /// The states of TrimSpec::free_derivatives, in that order, and the
+  /// derivative each has at the trim (SI per second; also in op.xdot).
   std::vector<std::pair<std::string, double>> free_derivatives;
   std::string message;                    ///< human-readable summary or failure
 };
