@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <type_traits>
 
@@ -18,24 +19,44 @@ namespace colibri {
 std::vector<Mode> ComputeModes(const Eigen::MatrixXd& a, const std::vector<std::string>& names,
                                const Eigen::VectorXd& scales) {
   std::vector<Mode> modes;
-  if (a.rows() == 0) return modes;
+  const long n = a.rows();
+  if (n == 0) return modes;
+  if (a.cols() != n || static_cast<long>(names.size()) != n || scales.size() != n)
+    throw ConfigError("ComputeModes: A must be square with one name and one scale per state");
   Eigen::EigenSolver<Eigen::MatrixXd> es(a, true);
   if (es.info() != Eigen::Success) throw SolverError("eigenvalue decomposition of A failed");
   // eigenvectors() assembles a complex matrix on every call: once only.
-  const Eigen::MatrixXcd vectors = es.eigenvectors();
-  for (int k = 0; k < a.rows(); ++k) {
+  const Eigen::MatrixXcd v = es.eigenvectors();
+  // Left eigenvectors normalized against the right ones, W = V⁻¹ (row i is
+  // w_iᵀ, w_iᵀ v_i = 1). Participation factor of state k in mode i:
+  // p_ki = w_ik v_ki (Pérez-Arriaga, Verghese & Schweppe 1982), = ∂λ_i/∂a_kk,
+  // Σ_k p_ki = 1, and unchanged by any diagonal rescaling of the states (their
+  // units). A defective (non-diagonalizable) A has no such W: when the
+  // eigenvector matrix is that close to singular (reciprocal condition number
+  // below 1e-12), the ranking falls back to the scaled eigenvector
+  // |v_ki| / scale_k, with no factors reported.
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(v);
+  const double rcond = lu.rcond();
+  const bool participation = std::isfinite(rcond) && rcond >= 1e-12;
+  Eigen::MatrixXcd w;
+  if (participation) w = lu.inverse();
+  for (long k = 0; k < n; ++k) {
     Mode m;
     m.eigenvalue = es.eigenvalues()[k];
     m.frequency = std::abs(m.eigenvalue);
     m.damping = m.frequency > 0.0 ? -m.eigenvalue.real() / m.frequency : 1.0;
-    // Rank the states by |v_i| / scale_i (so that radians and metres compare).
-    Eigen::VectorXd w(a.rows());
-    for (int i = 0; i < a.rows(); ++i) w[i] = std::abs(vectors(i, k)) / scales[i];
-    std::vector<int> order(a.rows());
-    for (int i = 0; i < a.rows(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](int x, int y) { return w[x] > w[y]; });
-    for (int i = 0; i < std::min<int>(3, a.rows()); ++i)
-      if (w[order[i]] >= 0.1 * w[order[0]]) m.dominant_states.push_back(names[order[i]]);
+    Eigen::VectorXd weight(n);
+    for (long i = 0; i < n; ++i)
+      weight[i] = participation ? std::abs(w(k, i) * v(i, k)) : std::abs(v(i, k)) / scales[i];
+    std::vector<long> order(n);
+    for (long i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](long x, long y) { return weight[x] > weight[y]; });
+    for (long i = 0; i < std::min<long>(kMaxDominantStates, n); ++i) {
+      if (!(weight[order[i]] >= kDominantFraction * weight[order[0]])) break;
+      m.dominant_states.push_back(names[order[i]]);
+      if (participation) m.dominant_participation.push_back(weight[order[i]]);
+    }
     modes.push_back(m);
   }
   std::stable_sort(modes.begin(), modes.end(), [](const Mode& x, const Mode& y) {
@@ -56,8 +77,21 @@ template <class Sys>
 LinearModel LinearizeImpl(const Sys& sys, const Aircraft& ac, const OperatingPoint& op,
                           const LinearizeOptions& options) {
   auto ws = sys.MakeWorkspace();
+  constexpr bool kPeriodic = std::is_same_v<Sys, HarmonicSystem>;
+  const ProgressCallback& progress = options.progress;
+  if constexpr (kPeriodic)
+    if (progress)
+      ws.on_jacobian_sample = [&progress](int done, int total) {
+        // Report about every 5 % of the samples (and the last one).
+        const int every = std::max(1, total / 20);
+        if (done % every != 0 && done != total) return;
+        char line[80];
+        std::snprintf(line, sizeof(line), "Jacobian: azimuth sample %d of %d", done, total);
+        progress({"linearize", 0.8 * done / total, line, false});
+      };
   SystemJacobians j;
   sys.Jacobians(sys.Context(op.t), op.xdot.data(), op.x.data(), op.u.data(), op.p.data(), &j, ws);
+  if constexpr (kPeriodic) ws.on_jacobian_sample = nullptr;  // the output Jacobian is not reported
   const int n = sys.num_states();
   // Quasi-static states: their ẋ columns are dropped and they are eliminated
   // like algebraic states (a residualized, reduced-order model).
@@ -258,7 +292,13 @@ LinearModel LinearizeImpl(const Sys& sys, const Aircraft& ac, const OperatingPoi
     lm.states = names;
     scales = sc;
   }
+  if (kPeriodic && progress) {
+    char line[80];
+    std::snprintf(line, sizeof(line), "eigenvalues of A (%d states)", static_cast<int>(lm.A.rows()));
+    progress({"linearize", 0.9, line, false});
+  }
   lm.modes = ComputeModes(lm.A, lm.states, scales);
+  if (kPeriodic && progress) progress({"linearize", 1.0, "done", true});
   return lm;
 }
 

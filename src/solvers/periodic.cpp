@@ -428,6 +428,8 @@ void HarmonicSystem::Accumulate(const EvalContext& ctx, const double* ydot, cons
             if (dp != 0.0) jac->dxdot.block(ck.coef0, clocks_[m].reduced, ck.ncoef, 1) += dp * t;
           }
       }
+    if (ws.on_jacobian_sample)
+      ws.on_jacobian_sample(static_cast<int>(j) + 1, static_cast<int>(w.size()));
   }
 }
 

@@ -607,6 +607,295 @@ TEST(LinearizeModes, FixedDensityMakesAltitudeNeutral) {
 }
 
 // ---------------------------------------------------------------------------
+// 4b. Dominant states by participation factors
+// ---------------------------------------------------------------------------
+//
+// p_ki = w_ik v_ki (right eigenvector v_i, left eigenvector w_i, w_iᵀ v_i = 1;
+// Pérez-Arriaga, Verghese & Schweppe 1982) equals ∂λ_i/∂a_kk. For a 2×2 A with
+// distinct eigenvalues λ_1, λ_2 (λ_1 + λ_2 = a11 + a22), differentiating the
+// characteristic equation λ² − (a11 + a22) λ + det A = 0 with respect to a11
+// gives
+//     p_1i = (λ_i − a22) / (λ_i − λ_j),   p_2i = 1 − p_1i.
+
+const colibri::Mode& ModeAt(const std::vector<colibri::Mode>& modes, double lambda) {
+  for (const auto& m : modes)
+    if (std::abs(m.eigenvalue - lambda) < 1e-12 * std::max(1.0, std::abs(lambda))) return m;
+  ADD_FAILURE() << "no mode at " << lambda;
+  return modes.front();
+}
+
+TEST(DominantStates, ParticipationDoesNotChangeWithAStatesUnit) {
+  const Eigen::VectorXd unit = Eigen::VectorXd::Ones(2);
+  const std::vector<std::string> names = {"x1", "x2"};
+  // A = [[−1, 2], [1, −2]]: λ² + 3λ = 0, λ = 0 and −3 (exact in floating point
+  // for this matrix up to round-off). From the formula above
+  //     λ = 0:  p_1 = (0 + 2)/(0 + 3) = 2/3,   p_2 = 1/3;
+  //     λ = −3: p_1 = (−3 + 2)/(−3 − 0) = 1/3, p_2 = 2/3.
+  // Eigenvectors: λ = 0: (2, 1); λ = −3: (1, −1).
+  Eigen::MatrixXd a(2, 2);
+  a << -1.0, 2.0, 1.0, -2.0;
+  // x1 in a unit 1000 times smaller (metres → millimetres): x1' = 1000 x1,
+  // A' = D A D⁻¹, D = diag(1000, 1). The eigenvector of λ = 0 becomes
+  // (2000, 1): by eigenvector magnitude (the rule before participation
+  // factors, |v_k| ≥ 0.1 of the largest) x2 would drop out of that mode's
+  // label; its participation factor is the same 1/3.
+  Eigen::MatrixXd d = Eigen::Vector2d(1000.0, 1.0).asDiagonal();
+  const Eigen::MatrixXd a2 = d * a * d.inverse();
+  for (const Eigen::MatrixXd& m : {a, a2}) {
+    const auto modes = colibri::ComputeModes(m, names, unit);
+    ASSERT_EQ(modes.size(), 2u);
+    // Round-off of a 2×2 eigen-decomposition and its inverse, amplified by
+    // the 1000:1 scaling of A': 1e-12.
+    const colibri::Mode& zero = modes[0];  // sorted by frequency: λ = 0 first
+    EXPECT_NEAR(std::abs(zero.eigenvalue), 0.0, 1e-12);
+    EXPECT_EQ(zero.dominant_states, names);
+    ASSERT_EQ(zero.dominant_participation.size(), 2u);
+    EXPECT_NEAR(zero.dominant_participation[0], 2.0 / 3.0, 1e-12);
+    EXPECT_NEAR(zero.dominant_participation[1], 1.0 / 3.0, 1e-12);
+    const colibri::Mode& fast = ModeAt(modes, -3.0);
+    EXPECT_EQ(fast.dominant_states, (std::vector<std::string>{"x2", "x1"}));
+    ASSERT_EQ(fast.dominant_participation.size(), 2u);
+    EXPECT_NEAR(fast.dominant_participation[0], 2.0 / 3.0, 1e-12);
+    EXPECT_NEAR(fast.dominant_participation[1], 1.0 / 3.0, 1e-12);
+  }
+  // The premise: the eigenvector of λ = 0 of A' is (2000, 1) up to its norm,
+  // so the magnitude rule would have said "x1" alone.
+  Eigen::EigenSolver<Eigen::MatrixXd> es(a2);
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(es.eigenvalues()[k]) < 1e-9) {
+      EXPECT_NEAR(std::abs(es.eigenvectors()(1, k) / es.eigenvectors()(0, k)), 1.0 / 2000.0,
+                  1e-12);
+    }
+  }
+}
+
+TEST(DominantStates, ADrivingStateOwnsItsModeThoughItMovesTheOthersMore) {
+  // A "motor" x2 (λ = −3) driving a "body" x1 (λ = −1) that does not act back:
+  // A = [[−1, 8], [0, −3]] (upper triangular). Eigenvector of λ = −3:
+  // (A + 3I) v = 0 → 2 v1 + 8 v2 = 0 → v = (−4, 1): the body moves four times
+  // more than the motor, so the magnitude rule labelled the motor's mode
+  // "x1 x2". Participation (formula above): λ = −3: p_1 = (−3 + 3)/(−3 + 1) = 0,
+  // p_2 = 1; λ = −1: p_1 = (−1 + 3)/(−1 + 3) = 1, p_2 = 0 — each mode is its
+  // own state's, exactly.
+  Eigen::MatrixXd a(2, 2);
+  a << -1.0, 8.0, 0.0, -3.0;
+  const auto modes = colibri::ComputeModes(a, {"body", "motor"}, Eigen::VectorXd::Ones(2));
+  const colibri::Mode& motor = ModeAt(modes, -3.0);
+  EXPECT_EQ(motor.dominant_states, std::vector<std::string>{"motor"});
+  ASSERT_EQ(motor.dominant_participation.size(), 1u);
+  EXPECT_NEAR(motor.dominant_participation[0], 1.0, 1e-14);  // round-off of a 2×2 inverse
+  const colibri::Mode& body = ModeAt(modes, -1.0);
+  EXPECT_EQ(body.dominant_states, std::vector<std::string>{"body"});
+  EXPECT_NEAR(body.dominant_participation[0], 1.0, 1e-14);
+}
+
+TEST(DominantStates, ThreeStatesAtMostAndTheTenPercentRule) {
+  // One mode shared by four states: the symmetric A = −2 I + c 11ᵀ has the
+  // eigenvector (1, 1, 1, 1)/2 for λ = −2 + 4c (= 0 for c = 1/2; the other
+  // three eigenvalues are −2), w = v (A symmetric, V orthonormal), so
+  // p_k = 1/4 for every state. The label keeps three (the cap), each 1/4.
+  const double c = 0.5;
+  Eigen::MatrixXd a = -2.0 * Eigen::MatrixXd::Identity(4, 4) + c * Eigen::MatrixXd::Ones(4, 4);
+  const auto modes = colibri::ComputeModes(a, {"a", "b", "c", "d"}, Eigen::VectorXd::Ones(4));
+  const colibri::Mode& shared = ModeAt(modes, -2.0 + 4.0 * c);
+  ASSERT_EQ(shared.dominant_states.size(), 3u);
+  for (double p : shared.dominant_participation) EXPECT_NEAR(p, 0.25, 1e-12);
+  // The 10 % rule on 2×2 matrices with λ = −1, −3 (trace −4, det 3) built
+  // from the formula above: p_1 = (−1 − a22)/2 at λ = −1.
+  //   a22 = −2.9, a11 = −1.1, a12 a21 = 3.19 − 3 = 0.19: p = (0.95, 0.05),
+  //     and 0.05 < 0.1 · 0.95: x1 alone;
+  //   a22 = −2.7, a11 = −1.3, a12 a21 = 3.51 − 3 = 0.51: p = (0.85, 0.15),
+  //     and 0.15 ≥ 0.085: both.
+  Eigen::MatrixXd t(2, 2);
+  t << -1.1, 1.0, 0.19, -2.9;
+  const auto tm = colibri::ComputeModes(t, {"x1", "x2"}, Eigen::VectorXd::Ones(2));
+  EXPECT_EQ(ModeAt(tm, -1.0).dominant_states, std::vector<std::string>{"x1"});
+  EXPECT_NEAR(ModeAt(tm, -1.0).dominant_participation[0], 0.95, 1e-12);
+  EXPECT_EQ(ModeAt(tm, -3.0).dominant_states, std::vector<std::string>{"x2"});
+  t << -1.3, 1.0, 0.51, -2.7;
+  const auto both = colibri::ComputeModes(t, {"x1", "x2"}, Eigen::VectorXd::Ones(2));
+  const colibri::Mode& m = ModeAt(both, -1.0);
+  EXPECT_EQ(m.dominant_states, (std::vector<std::string>{"x1", "x2"}));
+  ASSERT_EQ(m.dominant_participation.size(), 2u);
+  EXPECT_NEAR(m.dominant_participation[0], 0.85, 1e-12);
+  EXPECT_NEAR(m.dominant_participation[1], 0.15, 1e-12);
+}
+
+// A DC motor in its simplest physical form (SPEC, the Malpica model with no
+// friction, no gear and its inertia counted in the rotor's): the rotor speed Ω
+// is its differential state,
+//     I_r Ω̇ = (K_e/R_a)(V − K_e Ω) − Q_A,
+// V the mixer's voltage effector, Q_A the rotor's torque state.
+class TestDcMotor final : public colibri::Block {
+ public:
+  TestDcMotor(const std::string& name, const std::string& rotor, double ke, double ra,
+              double inertia, double omega0)
+      : Block(name), ke_(ke), ra_(ra), inertia_(inertia) {
+    colibri::StateSpec s;
+    s.name = name + ".omega";
+    s.unit = "rad/s";
+    s.initial = omega0;
+    s.scale = omega0;
+    s.residual_scale = ke * ke / ra * omega0;
+    DeclareState(s);
+    DeclareRef(name + ".voltage");
+    DeclareRef(rotor + ".torque");
+  }
+  std::string type_name() const override { return "TestDcMotor"; }
+  template <typename T>
+  void Residual(const colibri::EvalContext&, const colibri::LocalView<T>& in, T* r) const {
+    r[0] = inertia_ * in.xdot(0) - ((ke_ / ra_) * (in.ref(0) - ke_ * in.x(0)) - in.ref(1));
+  }
+  template <typename T>
+  void Outputs(const colibri::EvalContext&, const colibri::LocalView<T>&, T*) const {}
+  COLIBRI_AUTODIFF_BLOCK()
+  double ke_, ra_, inertia_;
+};
+COLIBRI_DEFINE_AUTODIFF_BLOCK(TestDcMotor)
+
+// Notional motor: K_e 0.017 V s/rad (≈ 560 RPM/V), R_a 0.1 Ω; the rotor's
+// I_r 2.5e-5 kg m² (quadrotor::Options).
+constexpr double kKe = 0.017, kRa = 0.1, kIr = 2.5e-5;
+
+// The example quadrotor with each rotor in speed mode `state`, driven by a
+// TestDcMotor whose voltage is a mixer effector (about K_e times the rad/s
+// gains of the speed mixer, since Ω ≈ V/K_e), and the same SAS.
+std::unique_ptr<Aircraft> DcMotorQuadrotor() {
+  using colibri::RotationSense;
+  auto ac = std::make_unique<Aircraft>();
+  struct R {
+    const char* name;
+    double x, y;
+    RotationSense sense;
+  };
+  const double arm = quadrotor::kArm;
+  const R rotors[4] = {{"rotor1", arm, arm, RotationSense::kCcw},
+                       {"rotor2", -arm, -arm, RotationSense::kCcw},
+                       {"rotor3", arm, -arm, RotationSense::kCw},
+                       {"rotor4", -arm, arm, RotationSense::kCw}};
+  colibri::RigidBodyConfig body;
+  body.mass = 1.5;
+  body.inertia = Eigen::Vector3d(0.029, 0.029, 0.055).asDiagonal();
+  body.drag_area = Eigen::Vector3d(0.01, 0.01, 0.02);
+  for (const R& r : rotors) body.load_sources.push_back(r.name);
+  ac->Add(std::make_unique<colibri::RigidBody>(body));
+  for (int i = 0; i < 4; ++i) {
+    const R& r = rotors[i];
+    const std::string motor = "motor" + std::to_string(i + 1);
+    colibri::DiskRotorConfig c = quadrotor::RotorConfig(r.name, r.x, r.y, r.sense, {});
+    c.speed = colibri::SpeedSource::State(motor + ".omega", 620.0);
+    ac->Add(std::make_unique<colibri::DiskRotor>(c));
+    ac->Add(std::make_unique<TestDcMotor>(motor, r.name, kKe, kRa, kIr, 620.0));
+  }
+  for (const char* in : {"lat", "lon", "col", "ped"}) ac->AddInput({in, "-", 0.0, "pilot input"});
+  colibri::MixerConfig mix;
+  for (const char* in : {"lat", "lon", "col", "ped"}) mix.signals.push_back(std::string("sas.") + in);
+  mix.k.resize(4, 4);
+  mix.bias = Eigen::VectorXd::Constant(4, 10.9);  // V: K_e 620 + R_a Q/K_e
+  for (int i = 0; i < 4; ++i) {
+    const R& r = rotors[i];
+    mix.effectors.push_back({"motor" + std::to_string(i + 1) + ".voltage", "V", 0.0, 16.8});
+    mix.k(i, 0) = kKe * (r.y < 0 ? 50.0 : -50.0);
+    mix.k(i, 1) = kKe * (r.x > 0 ? 50.0 : -50.0);
+    mix.k(i, 2) = kKe * 100.0;
+    mix.k(i, 3) = kKe * (r.sense == RotationSense::kCcw ? 50.0 : -50.0);
+  }
+  ac->Add(std::make_unique<colibri::Mixer>(mix));
+  colibri::SasConfig sas;
+  sas.inputs = {"lat", "lon", "col", "ped"};
+  sas.feedback = {"body.p", "body.q", "body.r", "body.phi", "body.theta"};
+  sas.gains = Eigen::MatrixXd::Zero(4, 5);
+  sas.gains(0, 0) = 0.5;
+  sas.gains(0, 3) = 2.0;
+  sas.gains(1, 1) = 0.5;
+  sas.gains(1, 4) = 2.0;
+  sas.gains(3, 2) = 3.0;
+  ac->Add(std::make_unique<colibri::Sas>(sas));
+  ac->Finalize();
+  return ac;
+}
+
+bool IsMotorSpeed(const std::string& s) {
+  return s.rfind("motor", 0) == 0 && s.size() > 6 && s.compare(s.size() - 6, 6, ".omega") == 0;
+}
+
+TEST(DominantStates, DcMotorModesAreLabelledWithTheMotorSpeeds) {
+  auto ac = DcMotorQuadrotor();
+  const OperatingPoint op = TrimLevel(*ac, 0.0);
+  // The motor pole, from the motor row alone: a = (K_e²/R_a + dQ_A/dΩ)/I_r
+  // with dQ_A/dΩ ≈ 2 Q/Ω for a fixed-pitch rotor in hover (Q ∝ Ω²):
+  // (0.00289 + 2 · Q/620)/2.5e-5 ≈ 120 1/s. The body modes are below 10 1/s,
+  // so the four motor modes are the real ones with |λ| in [a/2, 2a] (the
+  // couplings through the airframe and the SAS move them by tens of per cent).
+  const double q = op.x[ac->StateIndex("rotor1.torque")];
+  const double w = op.x[ac->StateIndex("motor1.omega")];
+  const double a = (kKe * kKe / kRa + 2.0 * q / w) / kIr;
+  auto motor_modes = [&](const LinearModel& lm) {
+    std::vector<colibri::Mode> out;
+    for (const auto& m : lm.modes)
+      if (m.eigenvalue.imag() == 0.0 && m.frequency > 0.5 * a && m.frequency < 2.0 * a)
+        out.push_back(m);
+    return out;
+  };
+  LinearizeOptions bare_options;
+  bare_options.bare_airframe = true;
+  const LinearModel bare = colibri::Linearize(*ac, op, bare_options);
+  const LinearModel sas = colibri::Linearize(*ac, op);
+
+  // The premise: by scaled eigenvector magnitude (the rule before, |v_k| /
+  // scale_k, Ω's scale being 620 rad/s and a body rate's 1 rad/s) some motor
+  // mode's largest entry is a body state.
+  {
+    Eigen::EigenSolver<Eigen::MatrixXd> es(bare.A);
+    bool body_first = false;
+    for (long k = 0; k < bare.A.rows(); ++k) {
+      const std::complex<double> lambda = es.eigenvalues()[k];
+      if (lambda.imag() != 0.0 || std::abs(lambda) < 0.5 * a || std::abs(lambda) > 2.0 * a) continue;
+      long best = 0;
+      double top = -1.0;
+      for (long i = 0; i < bare.A.rows(); ++i) {
+        const double v = std::abs(es.eigenvectors()(i, k)) /
+                         ac->state(ac->StateIndex(bare.states[static_cast<size_t>(i)])).scale;
+        if (v > top) top = v, best = i;
+      }
+      body_first |= !IsMotorSpeed(bare.states[static_cast<size_t>(best)]);
+    }
+    EXPECT_TRUE(body_first);
+  }
+
+  // Bare airframe: the motors only feel the airframe through Q_A, and each
+  // motor mode is the motors' alone — every dominant state a motor speed.
+  const auto bm = motor_modes(bare);
+  ASSERT_EQ(bm.size(), 4u);
+  for (const auto& m : bm) {
+    ASSERT_FALSE(m.dominant_states.empty());
+    for (const auto& name : m.dominant_states) EXPECT_TRUE(IsMotorSpeed(name)) << m.eigenvalue << ' ' << name;
+    // Four motors sharing a mode of the symmetric layout: factors about 1/4
+    // each (between 0.2 and 0.3 for the three listed).
+    for (double p : m.dominant_participation) {
+      EXPECT_GT(p, 0.2);
+      EXPECT_LT(p, 0.3);
+    }
+  }
+  // With the SAS the yaw-rate loop runs through the motor voltages (ped from
+  // r, gain 3), so the yaw rate genuinely shares the yaw-differential motor
+  // mode (factor ≈ 0.2, like each motor's); still every motor mode is named
+  // by at least two motor speeds, and its largest factor is no body rate's
+  // by more than a hair.
+  const auto sm = motor_modes(sas);
+  ASSERT_EQ(sm.size(), 4u);
+  for (const auto& m : sm) {
+    const long motors = std::count_if(m.dominant_states.begin(), m.dominant_states.end(), IsMotorSpeed);
+    EXPECT_GE(motors, 2) << m.eigenvalue;
+    ASSERT_EQ(m.dominant_participation.size(), m.dominant_states.size());
+    double top_motor = 0.0;
+    for (size_t k = 0; k < m.dominant_states.size(); ++k)
+      if (IsMotorSpeed(m.dominant_states[k])) top_motor = std::max(top_motor, m.dominant_participation[k]);
+    EXPECT_GT(top_motor, 0.9 * m.dominant_participation.front()) << m.eigenvalue;
+  }
+}
+
+// ---------------------------------------------------------------------------
 // 5. Index-1 check
 // ---------------------------------------------------------------------------
 

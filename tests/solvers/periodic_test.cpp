@@ -628,6 +628,153 @@ TEST(PeriodicRotorStates, DeclarationsAreChecked) {
   COLIBRI_EXPECT_THROW_WITH(ac.Finalize(), ConfigError, "share one clock");
 }
 
+// ---------------------------------------------------------------------------
+// Free derivatives in the periodic trim (TrimSpec::free_derivatives).
+// ---------------------------------------------------------------------------
+
+// A non-periodic first-order state drained by the squares of blade angles:
+//     ṡ + k Σ_r β_r² = 0
+// (β_r the first blade of rotor r). Periodic in its inputs but not itself: its
+// row is averaged, and a trim can only hold it with ṡ free, one constant over
+// the revolutions, ṡ = −k Σ_r mean(β_r²) = −k Σ_r |Z_r|²/2 for β_r =
+// Re(Z_r e^{iψ_r}) (the toy's closed-form orbit; the mean of cos² over a
+// revolution is 1/2, and the M = 24 samples of the 2/rev part sum to zero).
+class Drain final : public Block {
+ public:
+  Drain(const std::vector<std::string>& blades, double k)
+      : Block("drain"), n_(static_cast<int>(blades.size())), k_(k) {
+    StateSpec s = Spec("drain.s", "-");
+    s.initial = 1.0;
+    s.residual_scale = 1e-4;  // k |Z|² ≈ 1e-3 · 0.1 1/s
+    DeclareState(s);
+    for (const auto& b : blades) DeclareRef(b);
+  }
+  std::string type_name() const override { return "Drain"; }
+  template <typename T>
+  void Residual(const EvalContext&, const LocalView<T>& in, T* r) const {
+    r[0] = in.xdot(0);
+    for (int i = 0; i < n_; ++i) r[0] += k_ * in.ref(i) * in.ref(i);
+  }
+  template <typename T>
+  void Outputs(const EvalContext&, const LocalView<T>&, T*) const {}
+  COLIBRI_AUTODIFF_BLOCK()
+  int n_;
+  double k_;
+};
+COLIBRI_DEFINE_AUTODIFF_BLOCK(Drain)
+
+constexpr double kDrain = 1e-3;  // 1/s per rad²
+
+Toys MakeToysWithDrain(const std::vector<ToyConfig>& cs) {
+  Toys t;
+  std::vector<std::string> loads, blades;
+  for (const auto& c : cs) {
+    t.rotors.push_back(&t.ac->Add(std::make_unique<ToyRotor>(c)));
+    loads.push_back(c.name + ".load");
+    blades.push_back(c.name + ".beta_1");
+  }
+  t.ac->Add(std::make_unique<Sum>(loads));
+  t.ac->Add(std::make_unique<Drain>(blades, kDrain));
+  t.ac->Finalize();
+  return t;
+}
+
+TEST(PeriodicFreeDerivatives, DrainRateIsTheRevolutionMeanAtDissimilarSpeeds) {
+  Toys t = MakeToysWithDrain(Dissimilar());
+  const Aircraft& ac = *t.ac;
+  TrimSpec s = StandSpec();
+  s.free_derivatives = {"drain.s"};
+  const TrimResult r = Trim(ac, s);
+  ASSERT_TRUE(r.converged) << r.message;
+  double expected = 0.0;
+  for (const ToyRotor* toy : t.rotors) expected -= kDrain * std::norm(toy->Z(toy->config().omega)) / 2.0;
+  // Harmonics exact to 1e-9 |Z| (HarmonicBalance… above), so each mean β² to
+  // 2e-9 |Z|²; the drain row itself to 1e-10 · 1e-4 1/s: 1e-8 relative.
+  ASSERT_EQ(r.free_derivatives.size(), 1u);
+  EXPECT_EQ(r.free_derivatives[0].first, "drain.s");
+  EXPECT_NEAR(r.free_derivatives[0].second, expected, 1e-8 * std::abs(expected));
+  // Held at its guess; its ẋ is that constant in the aircraft point too.
+  EXPECT_EQ(State(ac, r.op, "drain.s"), 1.0);
+  EXPECT_EQ(r.op.xdot[ac.StateIndex("drain.s")], r.free_derivatives[0].second);
+  EXPECT_NE(std::find(r.unknown_names.begin(), r.unknown_names.end(), "d/dt(drain.s)"),
+            r.unknown_names.end());
+  EXPECT_NE(r.message.find("d/dt(drain.s)"), std::string::npos) << r.message;
+  // The blades' orbit is the closed form, untouched by the drain (which only
+  // reads them): toy2's first-harmonic cosine, as without a drain.
+  const std::complex<double> z2 = t.rotors[1]->Z(137.3);
+  EXPECT_NEAR(Harmonic(ac, r, "toy2.beta_1.c1"), z2.real(), 1e-9 * std::abs(z2));
+  const std::string text = DescribeTrimProblem(ac, s);
+  EXPECT_NE(text.find("free derivatives (1): drain.s"), std::string::npos) << text;
+}
+
+TEST(PeriodicFreeDerivatives, PeriodicStatesAndClocksAreRefused) {
+  std::vector<ToyConfig> cs = Dissimilar();
+  cs[0].filter = 50.0;  // toy1 gets the rotor states w (differential) and P
+  Toys t = MakeToysWithDrain(cs);
+  auto with = [](const std::string& name) {
+    TrimSpec s = StandSpec();
+    s.free_derivatives = {name};
+    return s;
+  };
+  // A blade state, one of its harmonics, a rotor state: periodic in the azimuth.
+  COLIBRI_EXPECT_THROW_WITH(Trim(*t.ac, with("toy1.beta_1")), ConfigError, "'toy1.beta_1'",
+                            "periodic", "toy1.psi");
+  COLIBRI_EXPECT_THROW_WITH(Trim(*t.ac, with("toy1.beta_1.c1")), ConfigError,
+                            "'toy1.beta_1.c1'", "periodic");
+  COLIBRI_EXPECT_THROW_WITH(Trim(*t.ac, with("toy1.w")), ConfigError, "'toy1.w'", "periodic");
+  // The clock: its derivative is the rotor speed.
+  COLIBRI_EXPECT_THROW_WITH(Trim(*t.ac, with("toy2.psi")), ConfigError, "'toy2.psi'",
+                            "azimuth clock");
+  // Algebraic, and unknown.
+  COLIBRI_EXPECT_THROW_WITH(Trim(*t.ac, with("sum.S")), ConfigError, "'sum.S'", "algebraic");
+  COLIBRI_EXPECT_THROW_WITH(Trim(*t.ac, with("drain.q")), ConfigError, "'drain.q'",
+                            "no state has that name");
+}
+
+TEST(PeriodicProgress, TheTrimReportsItsIterationsAsAPeriodicTrim) {
+  Toys t = MakeToys(Dissimilar());
+  TrimSpec s = StandSpec();
+  std::vector<ProgressReport> reports;
+  s.progress = [&](const ProgressReport& r) { reports.push_back(r); };
+  const TrimResult r = Trim(*t.ac, s);
+  ASSERT_TRUE(r.converged) << r.message;
+  // One report per Ceres iteration (0 … iterations), then `finished`.
+  ASSERT_EQ(reports.size(), static_cast<size_t>(r.iterations) + 2);
+  for (size_t k = 0; k < reports.size(); ++k) {
+    EXPECT_EQ(reports[k].task, "periodic trim");
+    EXPECT_EQ(reports[k].finished, k + 1 == reports.size());
+    if (k + 1 < reports.size()) {
+      EXPECT_EQ(reports[k].detail.rfind("iteration " + std::to_string(k) + ",", 0), 0u)
+          << reports[k].detail;
+    }
+  }
+}
+
+TEST(PeriodicProgress, TheLinearizationReportsItsSamples) {
+  Toys t = MakeToys(Dissimilar());
+  const TrimResult r = Trim(*t.ac, StandSpec());
+  ASSERT_TRUE(r.converged) << r.message;
+  LinearizeOptions o;
+  std::vector<ProgressReport> reports;
+  o.progress = [&](const ProgressReport& p) { reports.push_back(p); };
+  const LinearModel lm = Linearize(*t.ac, r.op, o);
+  // M = 24 samples (PeriodicOptions default), each 1/20th of them reported
+  // (every sample here: 24/20 → 1), then the eigenvalues, then `finished`.
+  ASSERT_EQ(reports.size(), 24u + 2u);
+  for (size_t k = 0; k < reports.size(); ++k) {
+    EXPECT_EQ(reports[k].task, "linearize");
+    if (k > 0) {
+      EXPECT_GT(reports[k].fraction, reports[k - 1].fraction);
+    }
+    EXPECT_EQ(reports[k].finished, k + 1 == reports.size());
+  }
+  EXPECT_EQ(reports[23].detail, "Jacobian: azimuth sample 24 of 24");
+  EXPECT_EQ(reports.back().fraction, 1.0);
+  // Watching changes nothing: the same A without a callback, bit for bit.
+  const LinearModel quiet = Linearize(*t.ac, r.op, {});
+  EXPECT_EQ(quiet.A, lm.A);
+}
+
 TEST(PeriodicOptionsCheck, RejectsTooFewSamplesForTheHarmonics) {
   Toys t = MakeToys(Dissimilar());
   PeriodicOptions o;

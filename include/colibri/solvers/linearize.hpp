@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "colibri/core/aircraft.hpp"
+#include "colibri/core/progress.hpp"
 #include "colibri/solvers/periodic.hpp"
 
 namespace colibri {
@@ -52,13 +53,37 @@ struct LinearizeOptions {
   /// time-invariant model (solvers/periodic.hpp). The operating point must
   /// carry the periodic orbit (`op.periodic`, filled by the periodic trim).
   PeriodicOptions periodic;
+  /// Periodic aircraft (whose Jacobian sums the aircraft's over every azimuth
+  /// sample, the long part): task "linearize", called after each sample of
+  /// the Jacobian (fraction up to 0.8), before the eigenvalues (0.9) and once
+  /// with `finished`. Not called for an aircraft without azimuth clocks (its
+  /// linearization is one Jacobian). May be null.
+  ProgressCallback progress;
 };
+
+/// Dominant states of a mode: at most this many ...
+constexpr int kMaxDominantStates = 3;
+/// ... each with a participation factor of at least this fraction of the
+/// mode's largest one.
+constexpr double kDominantFraction = 0.1;
 
 struct Mode {
   std::complex<double> eigenvalue;
   double frequency = 0.0;  ///< rad/s, |λ|
   double damping = 1.0;    ///< −Re λ / |λ|
+  /// The states that take part in the mode, by participation factor
+  /// |p_ki| = |w_ik v_ki| (right eigenvector v_i, left eigenvector w_i with
+  /// w_iᵀ v_i = 1; Pérez-Arriaga, Verghese & Schweppe, "Selective modal
+  /// analysis with applications to electric power systems, Part I", IEEE
+  /// Trans. PAS-101(9), 1982): p_ki = ∂λ_i/∂a_kk, Σ_k p_ki = 1, and no change
+  /// of a state's unit (a diagonal rescaling of A) changes it. Largest first,
+  /// at most kMaxDominantStates, each ≥ kDominantFraction of the largest.
   std::vector<std::string> dominant_states;
+  /// |p_ki| of each dominant state, same order (dimensionless; the complex
+  /// factors of a mode sum to 1, so these are mostly in [0, 1]). Empty when A
+  /// is defective to working precision (no left eigenvectors): the states are
+  /// then ranked by |v_ki| / scale_k instead.
+  std::vector<double> dominant_participation;
 };
 
 struct LinearModel {
@@ -71,8 +96,9 @@ struct LinearModel {
 LinearModel Linearize(const Aircraft& aircraft, const OperatingPoint& op,
                       const LinearizeOptions& options = {});
 
-/// Eigenvalues of A with frequency, damping and the (up to three) states whose
-/// scaled eigenvector components dominate, sorted by frequency.
+/// Eigenvalues of A with frequency, damping and the dominant states of each
+/// mode by participation factor (Mode), sorted by frequency. `scales` (the
+/// states' typical magnitudes) only serve the fallback ranking of a defective A.
 std::vector<Mode> ComputeModes(const Eigen::MatrixXd& a, const std::vector<std::string>& names,
                                const Eigen::VectorXd& scales);
 

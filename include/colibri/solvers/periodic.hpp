@@ -40,6 +40,7 @@
 /// same-fraction samples below would otherwise couple the two rotors' n-th
 /// harmonics as if they turned in step, at a phase set by the initial azimuths.
 ///
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,9 @@ struct HarmonicWorkspace {
   Eigen::VectorXd x_mean, xdot_mean;  // revolution means, for the cross-rotor reads
   SystemJacobians jac, out_jac;
   Eigen::MatrixXd g;  // ∂F_j/∂(reduced) scratch
+  /// If set, called by Jacobians/OutputJacobians after each azimuth sample
+  /// (done, total): the progress of a long linearization.
+  std::function<void(int, int)> on_jacobian_sample;
 };
 
 class HarmonicSystem {
