@@ -145,6 +145,9 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
     throw ConfigError("Simulate: duration and output interval must be > 0 s");
   if (!(opt.relative_tolerance > 0.0) || !(opt.absolute_tolerance > 0.0))
     throw ConfigError("Simulate: tolerances must be > 0");
+  if (!opt.keep_samples && !opt.observer)
+    throw ConfigError("Simulate: keep_samples = false needs an observer (SimulationOptions::"
+                      "observer): without one the samples would be lost");
   const auto wall0 = std::chrono::steady_clock::now();
 
   SimData d;
@@ -239,6 +242,11 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
         os << "; the state with the largest weighted local error is '"
            << ac.state(static_cast<int>(worst)).name << "'";
     }
+    if (opt.progress) {  // end the progress display; the error says the rest
+      char line[80];
+      std::snprintf(line, sizeof(line), "failed at %.4g of %.4g s", t, opt.duration);
+      opt.progress({"simulate", std::max(0.0, t / opt.duration), line, true});
+    }
     throw SolverError(os.str());
   };
 
@@ -256,23 +264,46 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
     th.output_names.push_back(ac.output(o).name);
     th.output_units.push_back(ac.output(o).unit);
   }
-  th.x.resize(nsamples, n);
-  th.xdot.resize(nsamples, n);
-  th.u.resize(nsamples, ac.num_inputs());
-  th.y.resize(nsamples, static_cast<long>(out_idx.size()));
-  Eigen::VectorXd yall(ac.num_outputs());
+  // The observer's header: names and units, no rows.
+  if (opt.observer) {
+    TimeHistory header = th;
+    header.x.resize(0, n);
+    header.xdot.resize(0, n);
+    header.u.resize(0, ac.num_inputs());
+    header.y.resize(0, static_cast<long>(out_idx.size()));
+    opt.observer->Begin(header);
+  }
+  // Without keep_samples the history holds no rows (and nothing per sample is
+  // allocated): the observer has them.
+  const long rows = opt.keep_samples ? nsamples : 0;
+  th.x.resize(rows, n);
+  th.xdot.resize(rows, n);
+  th.u.resize(rows, ac.num_inputs());
+  th.y.resize(rows, static_cast<long>(out_idx.size()));
+  if (opt.keep_samples) th.time.reserve(static_cast<size_t>(nsamples));
+  // One sample's values, handed to the observer and copied into the rows.
+  Eigen::VectorXd yall(ac.num_outputs()), sx(n), sxdot(n), su(ac.num_inputs()),
+      sy(static_cast<long>(out_idx.size()));
+  long recorded = 0;
   auto record = [&](double t) {
-    const long k = static_cast<long>(th.time.size());
-    if (k >= nsamples) return;
-    th.time.push_back(t);
+    if (recorded >= nsamples) return;
     d.SetInputs(t);
-    th.x.row(k) = Eigen::Map<Eigen::VectorXd>(y.data(), n).transpose();
-    th.xdot.row(k) = Eigen::Map<Eigen::VectorXd>(yp.data(), n).transpose();
-    th.u.row(k) = d.u.transpose();
+    sx = Eigen::Map<Eigen::VectorXd>(y.data(), n);
+    sxdot = Eigen::Map<Eigen::VectorXd>(yp.data(), n);
+    su = d.u;
     if (!out_idx.empty()) {
       ac.Outputs(ac.Context(t), yp.data(), y.data(), d.u.data(), d.p.data(), yall.data(), d.ws);
-      for (size_t j = 0; j < out_idx.size(); ++j) th.y(k, static_cast<long>(j)) = yall[out_idx[j]];
+      for (size_t j = 0; j < out_idx.size(); ++j) sy[static_cast<long>(j)] = yall[out_idx[j]];
     }
+    if (opt.observer) opt.observer->Sample(t, sx, sxdot, su, sy);
+    if (opt.keep_samples) {
+      th.time.push_back(t);
+      th.x.row(recorded) = sx.transpose();
+      th.xdot.row(recorded) = sxdot.transpose();
+      th.u.row(recorded) = su.transpose();
+      th.y.row(recorded) = sy.transpose();
+    }
+    ++recorded;
   };
 
   // IDAReInit resets IDA's counters: add them up segment by segment.
@@ -386,10 +417,11 @@ TimeHistory Simulate(const Aircraft& ac, const OperatingPoint& initial,
     }
     t0 = t1;
   }
-  if (opt.progress) opt.progress({"simulate", 1.0, "done", true});
   accumulate();
   th.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (opt.observer) opt.observer->End(th.stats);
+  if (opt.progress) opt.progress({"simulate", 1.0, "done", true});
   return th;
 }
 

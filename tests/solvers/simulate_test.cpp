@@ -604,5 +604,167 @@ TEST(SimulateTimeHistory, CsvAndSeries) {
                             "cannot write");
 }
 
+// ---------------------------------------------------------------------------
+// 11. Streaming samples (SimulationOptions::observer, keep_samples) and progress.
+// ---------------------------------------------------------------------------
+
+// Collects what a SampleObserver is told, in order.
+class Collector final : public SampleObserver {
+ public:
+  void Begin(const TimeHistory& header) override {
+    ++begins;
+    header_rows = header.x.rows() + static_cast<long>(header.time.size());
+    state_names = header.state_names;
+    state_units = header.state_units;
+    input_names = header.input_names;
+    output_names = header.output_names;
+    output_units = header.output_units;
+    samples_before_begin = static_cast<long>(time.size());
+  }
+  void Sample(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
+              const Eigen::VectorXd& u, const Eigen::VectorXd& y) override {
+    time.push_back(t);
+    xs.push_back(x);
+    xdots.push_back(xdot);
+    us.push_back(u);
+    ys.push_back(y);
+    samples_after_end += ends;
+  }
+  void End(const SimulationStats& s) override {
+    ++ends;
+    stats = s;
+  }
+  int begins = 0, ends = 0;
+  long header_rows = -1, samples_before_begin = -1, samples_after_end = 0;
+  std::vector<std::string> state_names, state_units, input_names, output_names, output_units;
+  std::vector<double> time;
+  std::vector<Eigen::VectorXd> xs, xdots, us, ys;
+  SimulationStats stats;
+};
+
+TEST(SimulateStreaming, ObserverSeesExactlyTheRowsOfTheHistory) {
+  auto ac = quadrotor::Build();
+  const TrimResult h = HoverTrim(*ac);
+  SimulationOptions o;
+  o.duration = 1.0;
+  o.output_interval = 0.02;
+  o.outputs = {"body.airspeed", "rotor1.rpm"};
+  // A step inside the run: a re-initialization, and samples that move.
+  const std::vector<InputSignal> step = {InputSignal::Parse("lon:step:0.05:0.3")};
+  Collector c;
+  o.observer = &c;
+  const TimeHistory th = Simulate(*ac, h.op, step, o);
+  EXPECT_EQ(c.begins, 1);
+  EXPECT_EQ(c.ends, 1);
+  EXPECT_EQ(c.samples_before_begin, 0);
+  EXPECT_EQ(c.samples_after_end, 0);
+  EXPECT_EQ(c.header_rows, 0);  // the header has names and units, no samples
+  EXPECT_EQ(c.state_names, th.state_names);
+  EXPECT_EQ(c.state_units, th.state_units);
+  EXPECT_EQ(c.input_names, th.input_names);
+  EXPECT_EQ(c.output_names, th.output_names);
+  EXPECT_EQ(c.output_units, th.output_units);
+  // 0, 0.02, …, 1.0: 51 samples, and each is the history's row, bit for bit.
+  ASSERT_EQ(th.time.size(), 51u);
+  ASSERT_EQ(c.time.size(), th.time.size());
+  for (size_t k = 0; k < th.time.size(); ++k) {
+    const long i = static_cast<long>(k);
+    EXPECT_EQ(c.time[k], th.time[k]);
+    EXPECT_EQ(c.xs[k], Eigen::VectorXd(th.x.row(i).transpose())) << k;
+    EXPECT_EQ(c.xdots[k], Eigen::VectorXd(th.xdot.row(i).transpose())) << k;
+    EXPECT_EQ(c.us[k], Eigen::VectorXd(th.u.row(i).transpose())) << k;
+    EXPECT_EQ(c.ys[k], Eigen::VectorXd(th.y.row(i).transpose())) << k;
+  }
+  EXPECT_EQ(c.stats.steps, th.stats.steps);
+  EXPECT_EQ(c.stats.reinitializations, 1);
+  // The step shows in the streamed samples (not a constant stream): lon jumps
+  // by 0.05 after 0.3 s.
+  EXPECT_EQ(c.us.back()[ac->InputIndex("lon")] - c.us.front()[ac->InputIndex("lon")], 0.05);
+
+  // keep_samples = false: the same run streamed only. The history keeps its
+  // names, units and statistics but no rows; the observer gets the same
+  // samples as the in-memory run (same computation, bit for bit).
+  Collector only;
+  o.observer = &only;
+  o.keep_samples = false;
+  const TimeHistory streamed = Simulate(*ac, h.op, step, o);
+  EXPECT_TRUE(streamed.time.empty());
+  EXPECT_EQ(streamed.x.rows(), 0);
+  EXPECT_EQ(streamed.xdot.rows(), 0);
+  EXPECT_EQ(streamed.u.rows(), 0);
+  EXPECT_EQ(streamed.y.rows(), 0);
+  EXPECT_EQ(streamed.state_names, th.state_names);
+  EXPECT_EQ(streamed.state_units, th.state_units);
+  EXPECT_EQ(streamed.output_names, th.output_names);
+  EXPECT_EQ(streamed.stats.steps, th.stats.steps);
+  EXPECT_EQ(streamed.stats.residual_evaluations, th.stats.residual_evaluations);
+  ASSERT_EQ(only.time.size(), th.time.size());
+  for (size_t k = 0; k < th.time.size(); ++k) {
+    EXPECT_EQ(only.time[k], th.time[k]);
+    EXPECT_EQ(only.xs[k], c.xs[k]) << k;
+    EXPECT_EQ(only.ys[k], c.ys[k]) << k;
+  }
+  EXPECT_EQ(only.ends, 1);
+}
+
+TEST(SimulateStreaming, NoSamplesKeptNeedsAnObserver) {
+  auto ac = quadrotor::Build();
+  const TrimResult h = HoverTrim(*ac);
+  SimulationOptions o;
+  o.duration = 0.1;
+  o.keep_samples = false;
+  COLIBRI_EXPECT_THROW_WITH(Simulate(*ac, h.op, {}, o), ConfigError, "keep_samples",
+                            "observer");
+}
+
+TEST(SimulateProgress, ReportsAboutEveryFivePercentThenFinished) {
+  auto ac = quadrotor::Build();
+  const TrimResult h = HoverTrim(*ac);
+  SimulationOptions o;
+  o.duration = 1.0;
+  o.output_interval = 0.01;  // 101 samples: a report every 101/20 → 5 samples
+  std::vector<ProgressReport> reports;
+  o.progress = [&](const ProgressReport& r) { reports.push_back(r); };
+  const TimeHistory th = Simulate(*ac, h.op, {}, o);
+  // Samples 5, 10, …, 100 (20 reports), then the final one.
+  ASSERT_EQ(reports.size(), 21u);
+  for (size_t k = 0; k < reports.size(); ++k) {
+    EXPECT_EQ(reports[k].task, "simulate");
+    EXPECT_EQ(reports[k].finished, k + 1 == reports.size());
+    if (k > 0) {
+      EXPECT_GT(reports[k].fraction, reports[k - 1].fraction);
+    }
+  }
+  // Sample 5 is t = 0.04 s (the first is t = 0): 4 % of the run; the last is
+  // 1.0 s (to IDA's stop at the output time, 1e-12).
+  EXPECT_NEAR(reports.front().fraction, 0.04, 1e-12);
+  EXPECT_NEAR(reports[19].fraction, 0.99, 1e-12);
+  EXPECT_EQ(reports.back().fraction, 1.0);
+  // A run without a callback (the default, null) is the same run.
+  o.progress = nullptr;
+  const TimeHistory quiet = Simulate(*ac, h.op, {}, o);
+  EXPECT_EQ(quiet.x, th.x);
+}
+
+TEST(SimulateProgress, AFailedRunEndsItsReports) {
+  // The failure of SimulateFailure.RotorBelowItsMinimumSpeed: the collective
+  // step that drives the unsaturated rotor speeds below their minimum.
+  auto ac = quadrotor::Build();
+  const TrimResult h = HoverTrim(*ac);
+  SimulationOptions o;
+  o.duration = 1.0;
+  o.output_interval = 0.1;
+  o.saturate_effectors = false;
+  int finished = 0;
+  std::string last;
+  o.progress = [&](const ProgressReport& r) {
+    finished += r.finished ? 1 : 0;
+    last = r.detail;
+  };
+  EXPECT_THROW(Simulate(*ac, h.op, {InputSignal::Parse("col:step:-10:0.5")}, o), SolverError);
+  EXPECT_EQ(finished, 1);
+  EXPECT_EQ(last.rfind("failed at 0.5 of 1 s", 0), 0u) << last;
+}
+
 }  // namespace
 }  // namespace colibri

@@ -30,16 +30,21 @@ enum class LinearSolverKind { kEigenDense, kSundialsDense };
 struct TimeHistory;
 struct SimulationStats;
 
-/// Sees a simulation's samples one at a time, in order (SimulationOptions).
+/// Sees a simulation's samples one at a time, in order (SimulationOptions),
+/// e.g. a writer that streams them to a file.
 class SampleObserver {
  public:
   virtual ~SampleObserver() = default;
-  /// Before the first sample: `header` has the names and units, no samples.
+  /// Before the first sample: `header` has the names and units (of states,
+  /// inputs and recorded outputs, as the returned TimeHistory) and no rows.
   virtual void Begin(const TimeHistory& header) = 0;
-  /// One sample: time, states, their derivatives, inputs, recorded outputs.
+  /// One sample: time, states, their derivatives, inputs, recorded outputs —
+  /// exactly the values of the returned TimeHistory's row for that sample
+  /// (with keep_samples). The vectors are reused: copy what you keep.
   virtual void Sample(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot,
                       const Eigen::VectorXd& u, const Eigen::VectorXd& y) = 0;
-  /// After the last sample.
+  /// After the last sample, with the run's statistics. Not called when the
+  /// run fails (Simulate throws); an exception from the observer ends the run.
   virtual void End(const SimulationStats& stats) { (void)stats; }
 };
 
@@ -57,11 +62,15 @@ struct SimulationOptions {
   LinearSolverKind linear_solver = LinearSolverKind::kEigenDense;
   std::vector<std::string> outputs;  ///< derived outputs to record (states always are)
   bool saturate_effectors = true;
-  ProgressCallback progress;  ///< called at about every 5 % of the run (may be null)
+  /// Task "simulate": called at about every 5 % of the run's output samples
+  /// (fraction = simulated time / duration, detail "t of T s"), then once with
+  /// `finished` at the end or when the run fails. May be null.
+  ProgressCallback progress;
   /// Receives the samples as they are taken (a streamed writer); may be null.
   SampleObserver* observer = nullptr;
   /// Keep the samples in the returned TimeHistory (false: names, units and
-  /// statistics only, for runs too long to hold in memory; needs an observer).
+  /// statistics only and no rows, for runs too long to hold in memory: no
+  /// per-sample storage is allocated; needs an observer, else ConfigError).
   bool keep_samples = true;
 };
 
