@@ -35,9 +35,11 @@
 
 #include "colibri/core/block.hpp"
 #include "colibri/core/errors.hpp"
+#include "colibri/core/rotation.hpp"
 #include "colibri/solvers/linearize.hpp"
 #include "colibri/solvers/simulate.hpp"
 #include "colibri/solvers/trim.hpp"
+#include "support/bladed_quadrotor.hpp"
 #include "support/matchers.hpp"
 
 namespace colibri {
@@ -705,6 +707,43 @@ TEST(PeriodicFreeDerivatives, DrainRateIsTheRevolutionMeanAtDissimilarSpeeds) {
   EXPECT_NEAR(Harmonic(ac, r, "toy2.beta_1.c1"), z2.real(), 1e-9 * std::abs(z2));
   const std::string text = DescribeTrimProblem(ac, s);
   EXPECT_NE(text.find("free derivatives (1): drain.s"), std::string::npos) << text;
+}
+
+TEST(PeriodicFreeDerivatives, BladedQuadrotorClimbsAsFreeClimbRateSays) {
+  // The four individual-blade rotors at four speeds (support/bladed_quadrotor.hpp)
+  // with the collective fixed 0.1 above hover (+0.01 rad of θ0 on every
+  // rotor) and body.z's derivative free: a steady climb. free_climb_rate
+  // reaches it by dropping F(body.z) instead of adding ż as an unknown; both
+  // trims hold their rows to 1e-8, so their climb rates agree far below the
+  // 1e-6 m/s compared.
+  auto ac = bladed_quadrotor::Build();
+  const TrimResult hover = Trim(*ac, TrimSpec{});
+  ASSERT_TRUE(hover.converged) << hover.message;
+  OperatingPoint guess = hover.op;
+  guess.u[ac->InputIndex("col")] += 0.1;
+  TrimSpec s;
+  s.fixed = {"col"};
+  s.free_derivatives = {"body.z"};
+  const TrimResult r = Trim(*ac, s, &guess);
+  ASSERT_TRUE(r.converged) << r.message;
+  ASSERT_EQ(r.free_derivatives.size(), 1u);
+  const double zdot = r.free_derivatives[0].second;
+  EXPECT_LT(zdot, -0.1);  // more collective climbs
+  EXPECT_EQ(r.op.xdot[ac->StateIndex("body.z")], zdot);
+  EXPECT_EQ(State(*ac, r.op, "body.z"), State(*ac, hover.op, "body.z"));  // held
+  // ż is the kinematic row's (R_EB V)_z at the trimmed attitude and velocity
+  // (row scale 1 m/s, held to 1e-8; compared at 1e-7).
+  const Eigen::Matrix3d rot = RotationEarthFromBody(
+      State(*ac, r.op, "body.phi"), State(*ac, r.op, "body.theta"), State(*ac, r.op, "body.psi"));
+  const Eigen::Vector3d v(State(*ac, r.op, "body.u"), State(*ac, r.op, "body.v"),
+                          State(*ac, r.op, "body.w"));
+  EXPECT_NEAR((rot * v)[2], zdot, 1e-7);
+  TrimSpec f;
+  f.fixed = {"col"};
+  f.free_climb_rate = true;
+  const TrimResult o = Trim(*ac, f, &guess);
+  ASSERT_TRUE(o.converged) << o.message;
+  EXPECT_NEAR(o.op.xdot[ac->StateIndex("body.z")], zdot, 1e-6);
 }
 
 TEST(PeriodicFreeDerivatives, PeriodicStatesAndClocksAreRefused) {
