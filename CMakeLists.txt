@@ -38,17 +38,25 @@ configure_file(${PROJECT_SOURCE_DIR}/include/colibri/version.hpp.in
 
 include(GNUInstallDirs)
 # The build tree is laid out like an install: libraries (libcolibri, the shipped
-# plugins in lib/colibri/plugins) under <build>/lib, executables under
-# <build>/bin. The plugin loader looks for its plugins next to the libcolibri it
-# runs from (<folder of libcolibri.so>/colibri/plugins, found at run time), so
-# the build tree and an installed tree each find their own plugins and nothing
-# else: no path of this build or of the install prefix is compiled in
-# (docs/plugins.md, "Search path").
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+# plugins in <libdir>/colibri/plugins) under <build>/<libdir> (lib for the
+# default prefix), executables under <build>/bin, the data the models find by
+# name under <build>/<datadir>/colibri (share/colibri). The plugin loader and
+# the airfoil look-up search next to the libcolibri they run from
+# (<folder of libcolibri.so>/colibri/plugins and <that folder>/<libdir-to-datadir
+# path>/colibri, found at run time), so the build tree and an installed tree
+# each find their own files and nothing else: no path of this build or of the
+# install prefix is compiled in (docs/plugins.md, "Search path").
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 # Where the shipped plugins are written in the build tree.
 set(COLIBRI_BUILD_PLUGIN_DIR "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/colibri/plugins")
+# The data folder, relative to the library folder (the same in both trees).
+file(RELATIVE_PATH COLIBRI_DATA_FROM_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
+set(COLIBRI_BUILD_DATA_DIR "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/colibri")
+file(COPY "${PROJECT_SOURCE_DIR}/data/airfoils" DESTINATION "${COLIBRI_BUILD_DATA_DIR}")
+file(GLOB colibri_data_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/data/airfoils/*")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${colibri_data_files})
 
 add_subdirectory(src)
 if(COLIBRI_BUILD_PLUGINS)

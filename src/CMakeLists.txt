@@ -2,6 +2,7 @@
 # here for double and Jet; solver glue (Ceres, IDA) is compiled.
 add_library(colibri
   core/block.cpp
+  core/library_location.cpp
   core/aircraft.cpp
   blocks/rigid_body.cpp
   blocks/disk_rotor.cpp
@@ -39,8 +40,7 @@ target_link_libraries(colibri
           ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 ${CMAKE_DL_LIBS}
           nlohmann_json::nlohmann_json PkgConfig::MATIO)
 target_compile_definitions(colibri PRIVATE
-  COLIBRI_DATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}/data"
-  COLIBRI_DATA_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/colibri")
+  COLIBRI_DATA_FROM_LIBDIR="${COLIBRI_DATA_FROM_LIBDIR}")
 target_include_directories(colibri PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 # ---- installation ------------------------------------------------------------

@@ -14,7 +14,8 @@ foreach(src IN LISTS colibri_test_sources)
   target_link_libraries(${name} PRIVATE colibri::colibri colibri_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     COLIBRI_CLI_PATH="$<TARGET_FILE:colibri_cli>"
-    COLIBRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    COLIBRI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    COLIBRI_BUILD_DATA_DIR="${COLIBRI_BUILD_DATA_DIR}")
   add_dependencies(${name} colibri_cli)
   # Long time-marching suites of whole aircraft with individual-blade rotors:
   # labelled `slow` so that the sanitizer pass (scripts/run_tests.sh

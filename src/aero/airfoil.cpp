@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "colibri/core/errors.hpp"
+#include "../core/library_location.hpp"
 
 namespace colibri {
 
@@ -153,15 +154,20 @@ std::string GenericAirfoilPath() {
   const std::string file = "airfoils/generic_symmetric.csv";
   std::vector<std::string> tried;
   if (const char* env = std::getenv("COLIBRI_DATA_DIR")) tried.push_back(std::string(env) + "/" + file);
-  tried.push_back(std::string(COLIBRI_DATA_INSTALL_DIR) + "/" + file);
-  tried.push_back(std::string(COLIBRI_DATA_SOURCE_DIR) + "/" + file);
+  // The data folder relative to the running libcolibri: <libdir>/<relative
+  // path from the libdir to the datadir>/colibri, in an installed tree and in
+  // a build tree alike (src/CMakeLists.txt). No path is fixed at configure time.
+  const std::string lib = internal::LibraryDir();
+  if (!lib.empty())
+    tried.push_back((fs::path(lib) / COLIBRI_DATA_FROM_LIBDIR / "colibri" / file).lexically_normal().string());
   std::string list;
   for (const auto& p : tried) {
     std::error_code ec;
     if (fs::is_regular_file(p, ec)) return p;
     list += (list.empty() ? "" : ", ") + p;
   }
-  throw ConfigError("the generic airfoil table was not found (looked in: " + list +
+  throw ConfigError("the generic airfoil table was not found (looked in: " +
+                    (list.empty() ? std::string("nowhere: the library's folder is unknown") : list) +
                     "; set COLIBRI_DATA_DIR to the folder holding airfoils/)");
 }
 

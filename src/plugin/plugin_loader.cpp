@@ -13,6 +13,7 @@
 
 #include "colibri/core/errors.hpp"
 #include "colibri/plugin/plugin_abi.hpp"
+#include "../core/library_location.hpp"
 #include "colibri/version.hpp"
 
 namespace colibri {
@@ -106,7 +107,6 @@ std::vector<std::string> ModelNames(const ColibriPluginManifest& m) {
 }
 
 // A plain function of this library, for dladdr.
-void Anchor() {}
 
 }  // namespace
 
@@ -135,12 +135,8 @@ std::string PluginInputInfo::Describe() const {
 // --install --prefix moves it after configuration), and a build tree, laid
 // out like the install, <build>/lib/colibri/plugins.
 std::string PluginRegistry::NextToLibraryDir() {
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&Anchor), &info) == 0 || !info.dli_fname) return "";
-  std::error_code ec;
-  const fs::path lib = fs::weakly_canonical(info.dli_fname, ec);
-  if (ec) return "";
-  return (lib.parent_path() / "colibri" / "plugins").string();
+  const std::string lib = internal::LibraryDir();
+  return lib.empty() ? "" : (fs::path(lib) / "colibri" / "plugins").string();
 }
 
 std::vector<PluginFolder> PluginRegistry::DefaultSearchPath(

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -142,6 +144,31 @@ TEST(AirfoilTable, FileErrorsNameTheFileAndLine) {
   COLIBRI_EXPECT_THROW_WITH(
       AirfoilTable::Load(WriteTemp("e10.csv", kHeader + "0.12,-180,0,0.02\n0.12,180,0,0.02\n")),
       ConfigError, "e10.csv", "at least 5 points");
+}
+
+// The generic table is found next to the running libcolibri — in this build
+// tree, <build>/<datadir>/colibri, a copy of data/ made at configure time —
+// and never through a path fixed at configure time (an installed colibri finds
+// its own copy the same way); COLIBRI_DATA_DIR, when set, comes first.
+TEST(AirfoilTable, GenericTableIsFoundNextToTheLibraryOrWhereTheUserSays) {
+  const char* saved = std::getenv("COLIBRI_DATA_DIR");
+  const std::string keep = saved ? saved : "";
+  unsetenv("COLIBRI_DATA_DIR");
+  EXPECT_EQ(colibri::GenericAirfoilPath(),
+            std::string(COLIBRI_BUILD_DATA_DIR) + "/airfoils/generic_symmetric.csv");
+  // A folder of the user's, holding airfoils/generic_symmetric.csv, is used first.
+  const std::string mine = ::testing::TempDir() + "colibri_data_dir_test";
+  std::filesystem::create_directories(mine + "/airfoils");
+  std::filesystem::copy_file(colibri::GenericAirfoilPath(), mine + "/airfoils/generic_symmetric.csv",
+                             std::filesystem::copy_options::overwrite_existing);
+  setenv("COLIBRI_DATA_DIR", mine.c_str(), 1);
+  EXPECT_EQ(colibri::GenericAirfoilPath(), mine + "/airfoils/generic_symmetric.csv");
+  // One that lacks the table is passed over for the next place.
+  setenv("COLIBRI_DATA_DIR", (mine + "/nothing").c_str(), 1);
+  EXPECT_EQ(colibri::GenericAirfoilPath(),
+            std::string(COLIBRI_BUILD_DATA_DIR) + "/airfoils/generic_symmetric.csv");
+  if (saved) setenv("COLIBRI_DATA_DIR", keep.c_str(), 1);
+  else unsetenv("COLIBRI_DATA_DIR");
 }
 
 TEST(AirfoilTable, GenericTableMatchesItsFormulas) {
