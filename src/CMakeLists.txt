@@ -3,6 +3,7 @@
 add_library(colibri
   core/block.cpp
   core/aircraft.cpp
+  core/names.cpp
   blocks/rigid_body.cpp
   blocks/disk_rotor.cpp
   blocks/inflow.cpp

@@ -11,6 +11,7 @@
 #include "colibri/core/block.hpp"
 #include "colibri/core/environment.hpp"
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 #include "colibri/core/rotation.hpp"
 #include "colibri/core/progress.hpp"
 #include "colibri/core/types.hpp"

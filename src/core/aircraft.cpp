@@ -5,32 +5,22 @@
 #include <sstream>
 
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 
 namespace colibri {
 namespace {
 
-// Names that share a prefix or suffix with `name`, for "did you mean" lists.
+// The names of a look-up table, for nearest-name suggestions (names.hpp).
+std::vector<std::string> Names(const std::map<std::string, int>& names) {
+  std::vector<std::string> out;
+  out.reserve(names.size());
+  for (const auto& entry : names) out.push_back(entry.first);
+  return out;
+}
+
+// The end of a look-up error: the nearest names, or where the full list is.
 std::string Alternatives(const std::map<std::string, int>& names, const std::string& name) {
-  std::vector<std::string> close;
-  const std::string head = name.substr(0, name.find('.'));
-  const std::string tail = name.find('.') == std::string::npos ? "" : name.substr(name.find('.'));
-  for (const auto& [n, i] : names) {
-    (void)i;
-    if ((!head.empty() && n.rfind(head + ".", 0) == 0) ||
-        (!tail.empty() && n.size() >= tail.size() &&
-         n.compare(n.size() - tail.size(), tail.size(), tail) == 0))
-      close.push_back(n);
-  }
-  if (close.empty())
-    for (const auto& [n, i] : names) {
-      (void)i;
-      close.push_back(n);
-      if (close.size() >= 12) break;
-    }
-  std::string out;
-  for (size_t k = 0; k < close.size() && k < 12; ++k) out += (k ? ", " : "") + close[k];
-  if (close.size() > 12) out += ", ...";
-  return out.empty() ? "(none)" : out;
+  return SuggestNames(name, Names(names), "Aircraft::Describe() and 'colibri info' list them");
 }
 
 int Lookup(const std::map<std::string, int>& names, const std::string& name) {
@@ -135,9 +125,12 @@ void Aircraft::Finalize() {
         std::map<std::string, int> all = state_index_;
         all.insert(input_index_.begin(), input_index_.end());
         all.insert(param_index_.begin(), param_index_.end());
+        const std::vector<std::string> near = NearestNames(ref.name, Names(all));
+        std::string hint = "; no known name is close (Aircraft::Describe() lists them)";
+        for (size_t k = 0; k < near.size(); ++k)
+          hint = (k ? hint + ", " : std::string("; known names nearest to it: ")) + near[k];
         throw ConfigError("block '" + blk.name() + "' reads '" + ref.name +
-                          "', which no block, input or parameter provides; known names: " +
-                          Alternatives(all, ref.name));
+                          "', which no block, input or parameter provides" + hint);
       }
       if (ref.kind == RefKind::kDerivative && rr.source != RefSource::kStateDerivative)
         throw ConfigError("block '" + blk.name() + "' reads the derivative of '" + ref.name +
@@ -203,27 +196,25 @@ int Aircraft::FindOutput(const std::string& n) const { return Lookup(output_inde
 int Aircraft::StateIndex(const std::string& n) const {
   int i = FindState(n);
   if (i < 0)
-    throw ConfigError("no state named '" + n + "'; states are: " + Alternatives(state_index_, n));
+    throw ConfigError("no state named '" + n + "'" + Alternatives(state_index_, n));
   return i;
 }
 int Aircraft::InputIndex(const std::string& n) const {
   int i = FindInput(n);
   if (i < 0)
-    throw ConfigError("no input named '" + n + "'; inputs are: " + Alternatives(input_index_, n));
+    throw ConfigError("no input named '" + n + "'" + Alternatives(input_index_, n));
   return i;
 }
 int Aircraft::ParamIndex(const std::string& n) const {
   int i = FindParam(n);
   if (i < 0)
-    throw ConfigError("no parameter named '" + n +
-                      "'; parameters are: " + Alternatives(param_index_, n));
+    throw ConfigError("no parameter named '" + n + "'" + Alternatives(param_index_, n));
   return i;
 }
 int Aircraft::OutputIndex(const std::string& n) const {
   int i = FindOutput(n);
   if (i < 0)
-    throw ConfigError("no output named '" + n +
-                      "'; outputs are: " + Alternatives(output_index_, n));
+    throw ConfigError("no output named '" + n + "'" + Alternatives(output_index_, n));
   return i;
 }
 

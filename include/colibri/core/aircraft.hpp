@@ -161,7 +161,7 @@ class Aircraft {
   int FindInput(const std::string& name) const;
   int FindParam(const std::string& name) const;
   int FindOutput(const std::string& name) const;
-  /// Index lookups that throw ConfigError listing close alternatives.
+  /// Index lookups that throw ConfigError naming the nearest names (core/names.hpp).
   int StateIndex(const std::string& name) const;
   int InputIndex(const std::string& name) const;
   int ParamIndex(const std::string& name) const;
