@@ -35,5 +35,12 @@ std::string AcceptedUnits(Dimension d);
 /// Converts `value` given in `unit` to SI. An empty unit means SI. Returns
 /// false if the unit is not one of the dimension's accepted units.
 bool ConvertToSi(double value, const std::string& unit, Dimension d, double* si);
+/// The dimension of a unit string as the code declares it (a StateSpec's,
+/// InputSpec's, ParamSpec's or OutputSpec's `unit`) and the SI value of one of
+/// that unit: "rad/s" → kAngularVelocity, 1; "rpm" → kAngularVelocity, π/30;
+/// "" and "-" → kNone, 1. A space separates factors as '*' does ("kg m^2" is
+/// "kg*m^2"). Returns false for a unit of no dimension above ("N", "N m", "W",
+/// "rad^2/s^2"): such a quantity accepts no unit other than its own.
+bool UnitDimension(const std::string& unit, Dimension* d, double* si_factor);
 
 }  // namespace colibri

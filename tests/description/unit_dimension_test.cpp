@@ -1,0 +1,58 @@
+// UnitDimension (description/units.hpp): the dimension and SI factor of the
+// unit strings the code declares for states, inputs, parameters and outputs,
+// which the command line uses to accept a value in any unit of that dimension.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "colibri/description/units.hpp"
+
+namespace {
+
+using colibri::Dimension;
+
+struct Expected {
+  const char* unit;
+  Dimension dimension;
+  double factor;  // SI value of one unit, from the unit's definition
+};
+
+TEST(UnitDimension, DeclaredUnitsMapToTheirDimension) {
+  const Expected cases[] = {
+      {"", Dimension::kNone, 1.0},
+      {"-", Dimension::kNone, 1.0},
+      {"m", Dimension::kLength, 1.0},
+      {"rad", Dimension::kAngle, 1.0},
+      {"rad/s", Dimension::kAngularVelocity, 1.0},
+      {"rpm", Dimension::kAngularVelocity, M_PI / 30.0},  // 2π rad per 60 s
+      {"m/s", Dimension::kVelocity, 1.0},
+      {"m/s^2", Dimension::kAcceleration, 1.0},
+      {"V", Dimension::kVoltage, 1.0},
+      {"A", Dimension::kCurrent, 1.0},
+      {"ohm", Dimension::kResistance, 1.0},
+      {"s", Dimension::kTime, 1.0},
+      {"K", Dimension::kTemperatureDifference, 1.0},
+      {"kg/m^3", Dimension::kDensity, 1.0},
+      {"V*s/rad", Dimension::kBackEmf, 1.0},
+      {"N*m*s/rad", Dimension::kViscousFriction, 1.0},
+      {"kg*m^2", Dimension::kInertia, 1.0},
+      {"kg m^2", Dimension::kInertia, 1.0},  // a space separates factors like '*'
+  };
+  for (const Expected& e : cases) {
+    Dimension d = Dimension::kMass;
+    double f = 0.0;
+    ASSERT_TRUE(colibri::UnitDimension(e.unit, &d, &f)) << e.unit;
+    EXPECT_EQ(d, e.dimension) << e.unit;
+    EXPECT_DOUBLE_EQ(f, e.factor) << e.unit;
+  }
+}
+
+TEST(UnitDimension, UnitsWithoutADimensionTableAreNotMapped) {
+  Dimension d = Dimension::kNone;
+  double f = 0.0;
+  for (const char* u : {"N", "N m", "W", "rad^2/s^2", "furlongs"})
+    EXPECT_FALSE(colibri::UnitDimension(u, &d, &f)) << u;
+}
+
+}  // namespace
