@@ -11,6 +11,7 @@ add_library(colibri
   blocks/blade_element_rotor.cpp
   aero/airfoil.cpp
   solvers/trim.cpp
+  solvers/trim_structure.cpp
   solvers/periodic.cpp
   solvers/linearize.cpp
   solvers/input_signal.cpp

@@ -12,6 +12,7 @@
 #include "colibri/blocks/sas.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/solvers/periodic.hpp"
+#include "internal/trim_structure.hpp"
 
 namespace colibri {
 namespace {
@@ -162,8 +163,13 @@ bool Contains(const std::vector<std::string>& v, const std::string& s) {
 }
 
 template <class Sys>
+std::string StructureAdvice(const Problem<Sys>& p, const TrimSpec& spec);
+template <class Sys>
+std::string NotSquare(const Problem<Sys>& p);
+
+template <class Sys>
 Problem<Sys> Setup(const Sys& ac, const TrimSpec& spec, const OperatingPoint& start,
-                   bool user_guess) {
+                   bool user_guess, bool require_square = true) {
   Problem<Sys> p;
   p.ac = &ac;
   p.base = start;
@@ -295,22 +301,128 @@ Problem<Sys> Setup(const Sys& ac, const TrimSpec& spec, const OperatingPoint& st
     p.targets.push_back({false, o, name, value, scale});
     p.any_output_target = true;
   }
-  if (p.num_equations() != p.num_unknowns()) {
-    std::ostringstream os;
-    os << "Trim: the problem is not square: " << p.num_unknowns() << " unknowns but "
-       << p.num_equations() << " equations (" << p.rows.size() << " rows of F + "
-       << p.targets.size() << " targets). ";
-    os << (p.num_unknowns() > p.num_equations()
-               ? "Add targets or fix unknowns (for example an unused input)."
-               : "Free more unknowns (--free) or remove targets.");
-    throw ConfigError(os.str());
-  }
+  if (require_square && p.num_equations() != p.num_unknowns())
+    throw ConfigError("Trim: " + NotSquare(p) + "\n" + StructureAdvice(p, spec));
   return p;
 }
 
 template <class Sys>
+std::string NotSquare(const Problem<Sys>& p) {
+  std::ostringstream os;
+  os << "the problem is not square: " << p.num_unknowns() << " unknowns but "
+     << p.num_equations() << " equations (" << p.rows.size() << " rows of F + "
+     << p.targets.size() << " targets). ";
+  os << (p.num_unknowns() > p.num_equations()
+             ? "Add targets or fix unknowns (for example an unused input)."
+             : "Free more unknowns (--free) or remove targets.");
+  return os.str();
+}
+
+// Which unknowns each equation depends on, and what would make the problem
+// square (internal/trim_structure.hpp). The pattern is that of the scaled
+// Jacobian at the starting point and at two points near it (a zero at one
+// point, such as a coupling that vanishes in hover, is not taken for a missing
+// dependence), widened by every state, input and parameter that is not an
+// unknown and by every derived output (as targets), for the suggestions. The
+// SAS is left as the guess has it: engaged, its rows also read the fed-back
+// states, which only adds dependences to rows that always hold their own
+// signal state.
+template <class Sys>
+std::string StructureAdvice(const Problem<Sys>& p, const TrimSpec& spec) {
+  const Sys& ac = *p.ac;
+  Problem<Sys> wide = p;
+  std::vector<internal::StructureColumn> cols;
+  // Suggestion order: undo a change the user made, then inputs, parameters,
+  // differential and algebraic states, and last the blade harmonics of a
+  // periodic trim.
+  auto priority = [&](Kind kind, int i, const std::string& toggle) {
+    if (toggle.rfind("drop ", 0) == 0) return 0;
+    if (kind == Kind::kInput) return 1;
+    if (kind == Kind::kParam) return 2;
+    if (!ac.state(i).clock.empty()) return 5;
+    return ac.state(i).kind == StateKind::kDifferential ? 3 : 4;
+  };
+  const char kind_char[] = {'s', 'i', 'p'};
+  for (const Unknown& u : p.unknowns) {
+    const bool freed = u.kind == Kind::kParam || (u.kind == Kind::kState && Contains(spec.free, u.name));
+    const std::string toggle = (freed ? "drop --free " : "--fix ") + u.name;
+    cols.push_back({u.name, kind_char[static_cast<int>(u.kind)], true, toggle,
+                    priority(u.kind, u.index, toggle)});
+  }
+  auto is_unknown = [&](Kind kind, int i) {
+    for (const Unknown& u : p.unknowns)
+      if (u.kind == kind && u.index == i) return true;
+    return false;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < ac.num_states(); ++i) {
+    const StateSpec& s = ac.state(i);
+    if (s.azimuth_clock || is_unknown(Kind::kState, i)) continue;
+    wide.unknowns.push_back({Kind::kState, i, s.name, s.lower, s.upper});
+    const std::string toggle = (Contains(spec.fixed, s.name) ? "drop --fix " : "--free ") + s.name;
+    cols.push_back({s.name, 's', false, toggle, priority(Kind::kState, i, toggle)});
+  }
+  for (int i = 0; i < ac.num_inputs(); ++i)
+    if (!is_unknown(Kind::kInput, i)) {
+      wide.unknowns.push_back({Kind::kInput, i, ac.input(i).name, -inf, inf});
+      cols.push_back({ac.input(i).name, 'i', false, "drop --fix " + ac.input(i).name, 0});
+    }
+  for (int i = 0; i < ac.num_params(); ++i)
+    if (!is_unknown(Kind::kParam, i)) {
+      wide.unknowns.push_back({Kind::kParam, i, ac.param(i).name, -inf, inf});
+      cols.push_back({ac.param(i).name, 'p', false, "--free " + ac.param(i).name, 2});
+    }
+  std::vector<internal::StructureRow> rows;
+  for (const std::string& e : p.EquationNames()) rows.push_back({e, ""});
+  for (size_t t = 0; t < p.targets.size(); ++t) {
+    bool user = false;
+    for (const auto& tg : spec.targets) user |= tg.first == p.targets[t].name;
+    if (user) rows[p.rows.size() + t].remove = "drop --target " + p.targets[t].name;
+  }
+  std::vector<std::string> outputs;
+  for (int o = 0; o < ac.num_outputs(); ++o) {
+    wide.targets.push_back({false, o, ac.output(o).name, 0.0, 1.0});
+    outputs.push_back(ac.output(o).name);
+  }
+  wide.any_output_target = wide.any_output_target || ac.num_outputs() > 0;
+
+  const int n = wide.num_unknowns(), m = wide.num_equations();
+  std::vector<double> y0(n), y(n), res(m), jac(static_cast<size_t>(m) * n);
+  for (int k = 0; k < n; ++k) {
+    const Unknown& u = wide.unknowns[k];
+    const double v = u.kind == Kind::kState ? p.base.x[u.index]
+                     : u.kind == Kind::kInput ? p.base.u[u.index] : p.base.p[u.index];
+    y0[k] = std::min(std::max(v, u.lower), u.upper);
+  }
+  std::vector<std::vector<char>> nz(m, std::vector<char>(n, 0));
+  bool evaluated = false;
+  const TrimCost<Sys> cost(wide);
+  for (int trial = 0; trial < 3; ++trial) {
+    for (int k = 0; k < n; ++k) {
+      // Deterministic relative offsets of up to 1e-3 (none on the first trial).
+      const double c = trial == 0 ? 0.0 : std::sin(1.0 + 2.3 * k + 0.7 * trial);
+      const Unknown& u = wide.unknowns[k];
+      y[k] = std::min(std::max(y0[k] + 1e-3 * std::max(1.0, std::abs(y0[k])) * c, u.lower), u.upper);
+    }
+    if (!cost.Eval(y.data(), res.data(), jac.data())) continue;
+    evaluated = true;
+    for (int i = 0; i < m; ++i)
+      for (int k = 0; k < n; ++k)
+        if (jac[static_cast<size_t>(i) * n + k] != 0.0) nz[i][k] = 1;
+  }
+  if (!evaluated)
+    return "(the model could not be evaluated at the initial guess, so which unknowns or "
+           "equations are missing is not known)\n";
+  std::vector<std::vector<int>> pattern(p.num_equations()), output_pattern(outputs.size());
+  for (int i = 0; i < m; ++i)
+    for (int k = 0; k < n; ++k)
+      if (nz[i][k]) (i < p.num_equations() ? pattern[i] : output_pattern[i - p.num_equations()]).push_back(k);
+  return internal::ExplainTrimStructure(rows, cols, pattern, outputs, output_pattern);
+}
+
+template <class Sys>
 std::string Describe(const Sys& ac, const TrimSpec& spec, const OperatingPoint& start) {
-  const Problem<Sys> p = Setup(ac, spec, start, false);
+  const Problem<Sys> p = Setup(ac, spec, start, false, /*require_square=*/false);
   std::ostringstream os;
   os << "unknowns (" << p.num_unknowns() << "):";
   for (const auto& u : p.unknowns) os << ' ' << u.name;
@@ -326,6 +438,8 @@ std::string Describe(const Sys& ac, const TrimSpec& spec, const OperatingPoint& 
   for (int i = 0; i < ac.num_states(); ++i)
     if (p.base.xdot[i] != 0.0) os << ' ' << ac.state(i).name << '=' << p.base.xdot[i];
   os << '\n';
+  if (p.num_unknowns() != p.num_equations()) os << NotSquare(p) << '\n';
+  os << StructureAdvice(p, spec);
   return os.str();
 }
 

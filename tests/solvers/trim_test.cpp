@@ -696,7 +696,15 @@ TEST(TrimFailure, NonSquareProblems) {
   TrimSpec extra_target;
   extra_target.targets = {{"rotor1.thrust", 3.0}};
   COLIBRI_EXPECT_THROW_WITH(Trim(*ac, extra_target), ConfigError, "not square");
-  COLIBRI_EXPECT_THROW_WITH(DescribeTrimProblem(*ac, extra_fixed), ConfigError, "not square");
+  // Describing a problem that is not square explains it instead of throwing:
+  // the fixed collective leaves an equation without an unknown, and undoing
+  // that is the first remedy offered.
+  const std::string described = DescribeTrimProblem(*ac, extra_fixed);
+  EXPECT_NE(described.find("not square: 59 unknowns but 60 equations"), std::string::npos)
+      << described;
+  EXPECT_NE(described.find("to make the problem square, one of:\n    drop --fix col"),
+            std::string::npos)
+      << described;
 }
 
 TEST(TrimFailure, UnknownNames) {
