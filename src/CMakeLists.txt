@@ -71,7 +71,13 @@ install(FILES ${PROJECT_BINARY_DIR}/colibriConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colibri)
 
 # ---- the command-line tool ---------------------------------------------------
-add_executable(colibri_cli cli/main.cpp)
+add_executable(colibri_cli
+  cli/main.cpp
+  cli/options.cpp
+  cli/values.cpp
+  cli/commands.cpp
+  cli/progress_line.cpp
+  cli/initial.cpp)
 set_target_properties(colibri_cli PROPERTIES OUTPUT_NAME colibri
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(colibri_cli PRIVATE colibri colibri_warnings CLI11::CLI11)

@@ -27,6 +27,11 @@ foreach(src IN LISTS colibri_test_sources)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endforeach()
 
+# The command-line tests read the result files with the JSON library.
+if(TARGET cli_cli_test)
+  target_link_libraries(cli_cli_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
+
 # The installed package: install this build to a scratch prefix, then configure,
 # build and run examples/host_app against it, outside the build tree.
 add_test(NAME install.host_app_builds_against_installed_tree
