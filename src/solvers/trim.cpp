@@ -301,8 +301,11 @@ Problem<Sys> Setup(const Sys& ac, const TrimSpec& spec, const OperatingPoint& st
     p.targets.push_back({false, o, name, value, scale});
     p.any_output_target = true;
   }
-  if (require_square && p.num_equations() != p.num_unknowns())
-    throw ConfigError("Trim: " + NotSquare(p) + "\n" + StructureAdvice(p, spec));
+  if (require_square && p.num_equations() != p.num_unknowns()) {
+    std::string advice = StructureAdvice(p, spec);
+    if (!advice.empty() && advice.back() == '\n') advice.pop_back();
+    throw ConfigError("Trim: " + NotSquare(p) + "\n" + advice);
+  }
   return p;
 }
 
