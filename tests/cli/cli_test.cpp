@@ -19,6 +19,11 @@
 #include <sstream>
 #include <string>
 
+#include <fcntl.h>
+#include <pty.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "colibri/colibri.hpp"
@@ -667,6 +672,61 @@ TEST(Cli, ProgressOnStderr) {
     EXPECT_EQ(quiet.status, 0);
     EXPECT_EQ(quiet.err, "") << mode;
   }
+}
+
+// Runs the tool with stderr on a pseudo-terminal (stdout to /dev/null) and
+// returns what it wrote there: what a user at a terminal sees.
+std::string StderrOnATerminal(const std::vector<std::string>& args) {
+  int master = -1, slave = -1;
+  if (openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) return "openpty failed";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(slave, 2);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    close(master);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(COLIBRI_CLI_PATH));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(COLIBRI_CLI_PATH, argv.data());
+    _exit(127);
+  }
+  close(slave);
+  std::string out;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(master, buf, sizeof buf)) > 0) out.append(buf, static_cast<size_t>(n));
+  close(master);  // read ends with EIO once the child has exited and the slave is closed
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return out;
+}
+
+// On a terminal (auto, the default) the progress is one line rewritten with
+// '\r' and blanked at the end: no newline is left behind.
+TEST(Cli, ProgressOnATerminalIsOneLineClearedAtTheEnd) {
+  const fs::path out = Scratch("progress_tty");
+  const std::vector<std::string> sim = {"simulate", kQuad, "--duration", "1", "--rate", "20",
+                                        "--out", out.string()};
+  const std::string shown = StderrOnATerminal(sim);
+  EXPECT_FALSE(Has(shown, "\n")) << shown;
+  size_t rewrites = 0;
+  for (size_t at = shown.find("\rsimulate:"); at != std::string::npos;
+       at = shown.find("\rsimulate:", at + 1))
+    ++rewrites;
+  EXPECT_GE(rewrites, 2u) << shown;
+  // Cleared: the last thing written is '\r', spaces, '\r'.
+  ASSERT_GE(shown.size(), 2u);
+  EXPECT_EQ(shown.back(), '\r');
+  const size_t before = shown.find_last_of('\r', shown.size() - 2);
+  ASSERT_NE(before, std::string::npos);
+  EXPECT_EQ(shown.substr(before + 1, shown.size() - before - 2).find_first_not_of(' '),
+            std::string::npos);
+  std::vector<std::string> never = sim;
+  never.push_back("--progress");
+  never.push_back("never");
+  EXPECT_EQ(StderrOnATerminal(never), "");
 }
 
 // The report trimmed its stand at exactly 2500 RPM by choosing notional motor
