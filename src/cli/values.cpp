@@ -107,6 +107,11 @@ void RequireName(const colibri::Aircraft& ac, const std::string& name, unsigned 
     throw UsageError("option " + option + ": '" + name + "' is a parameter" +
                      (option == "--fix" ? ": parameters are held at their values unless --free frees them"
                                         : ", not what " + option + " takes"));
+  if (!(kinds & kOutput) && ac.FindOutput(name) >= 0 && ac.FindState(name) < 0)
+    throw UsageError("option " + option + ": '" + name + "' is a derived output, not what " +
+                     option + " takes" +
+                     (option == "--set" ? " (--target NAME=VALUE makes the trim reach an output value)"
+                                        : ""));
   if (!(kinds & kState) && ac.FindState(name) >= 0)
     throw UsageError("option " + option + ": '" + name + "' is a state, not what " + option +
                      " takes");

@@ -548,6 +548,7 @@ TEST(Cli, UnknownNamesSuggestTheNearest) {
   refused("trim " + kQuad + " --free rotor1.theta", "no state, input or parameter named 'rotor1.theta'; nearest: rotor1.theta0");
   refused("trim " + kQuad + " --fix coll", "no state or input named 'coll'; nearest: col");
   refused("trim " + kQuad + " --fix rotor1.theta0", "'rotor1.theta0' is a parameter");
+  refused("trim " + kQuad + " --set rotor1.rpm=6000", "'rotor1.rpm' is a derived output, not what --set takes");
   refused("trim " + kQuad + " --free-derivative body.zz", "no state named 'body.zz'; nearest: body.z");
   refused("simulate " + kQuad + " --output body.airsped", "no output named 'body.airsped'; nearest: body.airspeed");
   refused("simulate " + kQuad + " --input coll:step:0.1", "no input or parameter named 'coll'; nearest: col");
