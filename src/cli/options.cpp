@@ -96,15 +96,16 @@ CLI::Option* AddRepeated(CLI::App* app, const std::string& name, std::vector<std
   return app->add_option(name, *out, help)->allow_extra_args(false)->option_text(text);
 }
 
-// A choice among named values: the names are the set CLI11 checks against.
+// A choice among named values: the names are the set CLI11 checks against;
+// the default shown is the name of *out's value when the option is defined.
 template <class T>
 CLI::Option* AddChoice(CLI::App* app, const std::string& name, T* out,
-                       const std::map<std::string, T>& choices, const std::string& fallback,
-                       const std::string& help) {
+                       const std::map<std::string, T>& choices, const std::string& help) {
   std::vector<std::string> names;
+  std::string fallback;
   for (const auto& [k, v] : choices) {
-    (void)v;
     names.push_back(k);
+    if (v == *out) fallback = k;
   }
   std::string text;
   for (const auto& n : names) text += (text.empty() ? "" : "|") + n;
@@ -232,7 +233,6 @@ void AddPeriodicOptions(CLI::App* app, Args& a) {
       app, "--averaging", &a.trim.periodic.averaging,
       {{"own", colibri::AveragingRule::kOwnRevolution},
        {"window", colibri::AveragingRule::kReportWindow}},
-      "own",
       "'own': each rotor over its own revolution; 'window': the report's (slowest\n"
       "rotor's revolution, fastest rotor's step)")
       ->group(g);
@@ -246,7 +246,6 @@ void AddOutputOptions(CLI::App* app, Args& a) {
                           {{"auto", ProgressMode::kAuto},
                            {"always", ProgressMode::kAlways},
                            {"never", ProgressMode::kNever}},
-                          "auto",
                                   "progress of long runs on stderr; 'auto': when stderr is a terminal")
       ->group("output");
 }
@@ -295,7 +294,7 @@ void AddSimulateOptions(CLI::App* app, Args& a) {
 void AddLinearizeOptions(CLI::App* app, Args& a) {
   const char* g = "linear model";
   AddChoice<bool>(app, "--inputs", &a.effector_inputs, {{"pilot", false}, {"effectors", true}},
-                  "pilot", "inputs of the model")
+                  "inputs of the model")
       ->group(g);
   AddRepeated(app, "--output", &a.outputs, "NAME (repeatable)",
               "an output row: any state or derived output")
@@ -312,7 +311,7 @@ void AddLinearizeOptions(CLI::App* app, Args& a) {
                 "residualize every blade coordinate (quasi-static rotors)")
       ->group(g);
   AddChoice<bool>(app, "--coordinates", &a.multiblade,
-                  {{"harmonics", false}, {"multiblade", true}}, "harmonics",
+                  {{"harmonics", false}, {"multiblade", true}},
                   "blade coordinates of a periodic model ('multiblade': rotors with 3 or more\n"
                   "blades)")
       ->group(g);
