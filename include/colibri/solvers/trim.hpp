@@ -80,12 +80,18 @@ struct TrimResult {
 /// ψ rows dropped), and the result's `op` is the aircraft point at the initial
 /// azimuths with `op.periodic` holding the harmonics. Throws SolverError (if `throw_on_failure`) when it does not
 /// converge, naming the largest residuals and the unknowns at their bounds;
-/// throws ConfigError when the problem is not square or names unknown things.
+/// throws ConfigError when the problem is not square (explaining what would
+/// make it square, as DescribeTrimProblem does) or names unknown things.
 TrimResult Trim(const Aircraft& aircraft, const TrimSpec& spec,
                 const OperatingPoint* guess = nullptr);
 
 /// The equations and unknowns of a trim problem, without solving it
-/// (the bookkeeping of SPEC §6.1): one line per unknown / equation.
+/// (the bookkeeping of SPEC §6.1): one line per unknown / equation. A problem
+/// that is not square (or is square but structurally singular) is explained
+/// rather than refused: which unknowns no equation is left to determine, or
+/// which equations no unknown is left for, and the --fix / --free / --target
+/// (TrimSpec::fixed, free, targets) changes that would make it square
+/// (docs/trim.md). Throws ConfigError for unknown names, as Trim does.
 std::string DescribeTrimProblem(const Aircraft& aircraft, const TrimSpec& spec);
 
 /// Stores the trim values of every SAS's fed-back states as its references
