@@ -4,6 +4,7 @@ add_library(colibri
   core/block.cpp
   core/library_location.cpp
   core/aircraft.cpp
+  core/names.cpp
   blocks/rigid_body.cpp
   blocks/disk_rotor.cpp
   blocks/inflow.cpp
@@ -11,6 +12,7 @@ add_library(colibri
   blocks/blade_element_rotor.cpp
   aero/airfoil.cpp
   solvers/trim.cpp
+  solvers/trim_structure.cpp
   solvers/periodic.cpp
   solvers/linearize.cpp
   solvers/input_signal.cpp
@@ -68,7 +70,13 @@ install(FILES ${PROJECT_BINARY_DIR}/colibriConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/colibri)
 
 # ---- the command-line tool ---------------------------------------------------
-add_executable(colibri_cli cli/main.cpp)
+add_executable(colibri_cli
+  cli/main.cpp
+  cli/options.cpp
+  cli/values.cpp
+  cli/commands.cpp
+  cli/progress_line.cpp
+  cli/initial.cpp)
 set_target_properties(colibri_cli PROPERTIES OUTPUT_NAME colibri
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(colibri_cli PRIVATE colibri colibri_warnings CLI11::CLI11)
