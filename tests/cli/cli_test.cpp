@@ -744,6 +744,82 @@ TEST(Cli, ProgressOnATerminalIsOneLineClearedAtTheEnd) {
 // The report trimmed its stand at exactly 2500 RPM by choosing notional motor
 // parameters: hold the voltage at 14 V, target 2500 rpm, and solve for the
 // back-EMF constant K_e (examples/trv80_rotor_stand/trv80_rotor_stand.urdf).
+// The history files of `simulate`: by default time_history.csv and a MAT-file
+// of version 5 (its 116-byte text header starts "MATLAB 5.0 MAT-file";
+// MathWorks, "MAT-File Format"); with --stream only a version 7.3 file, which
+// is HDF5 behind a 512-byte user block (the HDF5 signature 0x89 'HDF' \r \n
+// 0x1a \n at offset 512; HDF5 File Format Specification, "Format Signature").
+// Their contents are checked against the samples in tests/io (matio, scipy,
+// h5py); here that the tool writes the right ones, and only them.
+TEST(Cli, SimulateWritesMat5WithTheCsvAndStreamsMat73Alone) {
+  const fs::path out = Scratch("mat_history");
+  const std::string sim = "simulate " + kQuad + " --duration 0.5 --rate 20 --out ";
+  const CliRun plain = Cli(sim + (out / "plain").string());
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  EXPECT_TRUE(fs::exists(out / "plain" / "time_history.csv"));
+  EXPECT_EQ(Slurp(out / "plain" / "time_history.mat").rfind("MATLAB 5.0 MAT-file", 0), 0u);
+  const CliRun streamed = Cli(sim + (out / "streamed").string() + " --stream");
+  ASSERT_EQ(streamed.status, 0) << streamed.out;
+  EXPECT_TRUE(Has(streamed.out, "MAT 7.3, streamed")) << streamed.out;
+  EXPECT_FALSE(fs::exists(out / "streamed" / "time_history.csv"));
+  const std::string mat = Slurp(out / "streamed" / "time_history.mat");
+  ASSERT_GT(mat.size(), 520u);
+  EXPECT_EQ(mat.substr(512, 8), std::string("\x89HDF\r\n\x1a\n", 8));
+}
+
+// `simulate --initial` with a trim.json that lacks a state: refused, naming it,
+// unless --free-derivative (or the file's free_derivatives) names it; then it
+// starts from the state's declared initial value and says so (io/results.hpp,
+// TrimReadOptions). motor1.omega of the TRV-80 stand is neither a body nor a
+// rotor state, the states that define a trim and are always required.
+TEST(Cli, InitialTakesAMissingDriftingStateAtItsDeclaredValueAndSaysSo) {
+  const fs::path out = Scratch("missing_state");
+  ASSERT_EQ(Cli("trim " + kMotorStand + " --target rotor1.rpm=2500 --out " + out.string()).status, 0);
+  json j = ReadJson(out / "trim.json");
+  // A file of that aircraft without the state (nor its derivative).
+  ASSERT_EQ(j.at("states").erase("motor1.omega"), 1u);
+  ASSERT_EQ(j.at("state_derivatives").erase("motor1.omega"), 1u);
+  const fs::path edited = out / "without_motor_speed.json";
+  std::ofstream(edited) << j.dump(2);
+  const std::string sim = "simulate " + kMotorStand + " --initial " + edited.string() +
+                          " --duration 0.2 --rate 10 --out " + out.string();
+  const CliRun refused = Cli(sim, true);
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_TRUE(Has(refused.err, "motor1.omega")) << refused.err;
+  EXPECT_TRUE(Has(refused.err, "without_motor_speed.json")) << refused.err;
+  const CliRun allowed = Cli(sim + " --free-derivative motor1.omega");
+  ASSERT_EQ(allowed.status, 0) << allowed.out;
+  EXPECT_TRUE(Has(allowed.out, "taken at their declared initial values: motor1.omega")) << allowed.out;
+  // A body state is required whatever the options say.
+  j = ReadJson(out / "trim.json");
+  j.at("states").erase("body.u");
+  j.at("state_derivatives").erase("body.u");
+  std::ofstream(edited) << j.dump();
+  const CliRun body = Cli(sim + " --free-derivative body.u", true);
+  EXPECT_EQ(body.status, 1);
+  EXPECT_TRUE(Has(body.err, "body.u")) << body.err;
+}
+
+// --free-derivative on the command line reaches the trim and trim.json: the
+// TRV-80 stand with its motor voltage fixed at 14 V, above the 13.70 V that
+// 2500 rpm needs (examples/trv80_rotor_stand/README.md), and the rotor speed's
+// derivative left free: the speed is held at its guess, the nominal 2500 rpm,
+// so the motor accelerates, d/dt(motor1.omega) > 0 (the value itself is the
+// solver's, checked against the motor's row in tests/solvers); the file
+// carries it under free_derivatives and as that state's derivative.
+TEST(Cli, FreeDerivativeIsSolvedAndWrittenToTrimJson) {
+  const fs::path out = Scratch("free_derivative");
+  const CliRun r = Cli("trim " + kMotorStand +
+                       " --set motor1.voltage=14 --fix motor1.voltage --free-derivative motor1.omega"
+                       " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(Has(r.out, "d/dt(motor1.omega)")) << r.out;
+  const json j = ReadJson(out / "trim.json");
+  const double rate = j.at("free_derivatives").at("motor1.omega");
+  EXPECT_GT(rate, 0.0);
+  EXPECT_EQ(j.at("state_derivatives").at("motor1.omega"), rate);
+}
+
 TEST(Cli, TrimSolvesForAMotorParameter) {
   const fs::path out = Scratch("motor_param");
   const CliRun r = Cli("trim " + kMotorStand + " --set motor1.voltage=14 --fix motor1.voltage" +
