@@ -352,8 +352,9 @@ void DefineCommands(CLI::App& app, Args& a) {
       "simulate",
       "time response from the trim to pilot inputs; writes DIR/time_history.csv\n"
       "Trims (or starts from --initial), then integrates (IDA) with the given inputs added to\n"
-      "the trim inputs; writes DIR/trim.json and DIR/time_history.csv (time, every state, input\n"
-      "and requested output; units on the second line).");
+      "the trim inputs; writes DIR/trim.json, DIR/time_history.csv (time, every state, input\n"
+      "and requested output; units on the second line) and DIR/time_history.mat (MAT 5); with\n"
+      "--stream only DIR/time_history.mat, written as the run goes (MAT 7.3).");
   AddAircraft(sim, a, true);
   AddSimulateOptions(sim, a);
   AddConditionOptions(sim, a);
