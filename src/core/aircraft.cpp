@@ -423,11 +423,13 @@ std::string Aircraft::Describe() const {
     os << "  " << i << ' ' << state_specs_[i].name << " [" << state_specs_[i].unit << "] "
        << (is_differential(i) ? "differential" : "algebraic") << '\n';
   os << "inputs (" << num_inputs() << "):";
-  for (const auto& in : inputs_) os << ' ' << in.name;
+  // Units in brackets, as for the states: a throttle reads [-], a voltage [V].
+  auto unit = [](const std::string& u) { return " [" + (u.empty() ? std::string("-") : u) + "]"; };
+  for (const auto& in : inputs_) os << ' ' << in.name << unit(in.unit);
   os << "\nparameters (" << num_params() << "):";
-  for (const auto& q : param_specs_) os << ' ' << q.name << '=' << q.value;
+  for (const auto& q : param_specs_) os << ' ' << q.name << '=' << q.value << unit(q.unit);
   os << "\noutputs (" << num_outputs() << "):";
-  for (const auto& o : output_specs_) os << ' ' << o.name;
+  for (const auto& o : output_specs_) os << ' ' << o.name << unit(o.unit);
   os << '\n';
   return os.str();
 }

@@ -260,6 +260,14 @@ TEST(Cli, InfoAndHelp) {
   for (const char* s : {"rotor1 [DiskRotor]", "mixer [Mixer]", "sas [Sas]", "body.u",
                         "effectors: rotor1.omega", "unknowns", "equations", "environment:"})
     EXPECT_TRUE(Has(info.out, s)) << s;
+  // Inputs, parameters and outputs carry their units like the states: the
+  // stand's motor reads a voltage (malpica_dc_motor declares it, plugin ABI 3)
+  // and its K_e is 0.05 V s/rad (examples/trv80_rotor_stand/trv80_rotor_stand.urdf).
+  const CliRun stand = Cli("info " + kMotorStand);
+  ASSERT_EQ(stand.status, 0) << stand.out;
+  for (const char* s : {"inputs (1): motor1.voltage [V]", "motor1.Ke=0.05 [V*s/rad]",
+                        "motor1.current [A]"})
+    EXPECT_TRUE(Has(stand.out, s)) << s << "\n" << stand.out;
   for (const char* c : {"trim", "simulate", "linearize", "info", "plugins"}) {
     const CliRun h = Cli(std::string(c) + " --help");
     EXPECT_EQ(h.status, 0) << c;
