@@ -574,12 +574,14 @@ TEST(PluginCli, ConflictIsListedByPluginsAndStopsADescriptionThatUsesTheModel) {
   ExpectContains(info.out, {stand + ":", "<colibri:propulsion name='motor1'>", "two libraries",
                             shipped, copy});
   // With the description's folder on COLIBRI_PLUGIN_PATH the user chose: the
-  // stand trims (the copy is used, with a warning).
+  // stand trims (the copy is used, with a warning on stderr naming the one used).
   const plugin_test::CliRun chosen =
       plugin_test::RunCli("trim '" + stand + "' --target rotor1.rpm=2500 --out '" + dir + "/out'",
                           "COLIBRI_PLUGIN_PATH='" + dir + "'");
   EXPECT_EQ(chosen.status, 0) << chosen.out;
-  ExpectContains(chosen.out, {"trim converged"});
+  ExpectContains(chosen.out, {"trim converged",
+                              "colibri: warning: the propulsion model 'malpica_dc_motor' is provided by",
+                              "using " + copy + ", the first in the order COLIBRI_PLUGIN_PATH sets"});
 }
 
 }  // namespace
