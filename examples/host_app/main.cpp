@@ -9,9 +9,14 @@
 // trim_forward.json, time_history.csv (the doublet response, sampled at
 // 100 Hz), linear_model.json (SAS on) and linear_model_bare.json;
 // scripts/plot_results.py turns them into PNG figures.
+//
+//   usage: host_app [--out DIR]
+//
+// The command line is CLI11's: --help lists the options, a bad command line
+// exits 2 with CLI11's message.
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -50,13 +55,22 @@ void PrintModes(const char* title, const colibri::LinearModel& lm) {
 
 int main(int argc, char** argv) {
   std::string out;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-      out = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: host_app [--out DIR]\n");
-      return 2;
-    }
+  CLI::App app{"A program that builds a small quadrotor in C++ with colibri, trims it in hover and\n"
+               "at 5 m/s, simulates a longitudinal doublet, linearizes it in hover and prints the\n"
+               "results.",
+               "host_app"};
+  app.add_option("--out", out,
+                 "also write the result files to DIR (created if missing): trim_hover.json, "
+                 "trim_forward.json, time_history.csv, linear_model.json, "
+                 "linear_model_bare.json")
+      ->option_text("DIR");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help: printed to stdout, status 0
+  } catch (const CLI::ParseError& e) {
+    (void)app.exit(e);  // CLI11's message on stderr
+    return 2;
   }
   try {
     if (!out.empty()) std::filesystem::create_directories(out);

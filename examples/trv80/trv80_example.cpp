@@ -7,10 +7,13 @@
 // results as data files. The same aircraft with disk rotors (trv80_disk.urdf)
 // is trimmed, simulated and linearized alongside, for comparison.
 //
-//   usage: trv80_example OUT_DIR [--duration T] [--aircraft FILE] [--disk FILE]
+//   usage: trv80_example OUT_DIR [--duration T[UNIT]] [--aircraft FILE] [--disk FILE]
 //
-// The aircraft files default to trv80.urdf and trv80_disk.urdf of this source
-// folder; T (default 10 s) is the length of each response. Writes to OUT_DIR
+// The command line is CLI11's (--help lists the options; a bad command line
+// exits 2 with CLI11's message). The aircraft files default to trv80.urdf and
+// trv80_disk.urdf of this source folder; T (default 10 s) is the length of
+// each response, a time with an optional unit (10s, 3000ms; none: seconds).
+// Writes to OUT_DIR
 // (README.md describes the columns):
 //   trim.json, trim_disk.json      the hover trims (colibri::WriteTrimJson)
 //   response_lat.csv               lateral doublet      lat ±0.2 (1 s, 0.5 s each way)
@@ -47,6 +50,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "colibri/colibri.hpp"
 
@@ -262,6 +267,35 @@ void PrintRotorModes(const colibri::LinearModel& lm, double omega) {
     std::printf("  %10.3f +- %9.3fi  (+ n Omega i)\n", s.first, s.second);
 }
 
+// A CLI11 transform for a time given with an optional unit ("10s", "3000 ms",
+// "10": seconds): the text becomes its value in seconds (colibri::ConvertToSi
+// with the units of colibri/description/units.hpp), which must be > 0. CLI11
+// reports a refusal as "OPTION: message" (exit status 2, main).
+CLI::Validator TimeInSeconds(const std::string& option) {
+  return CLI::Validator(
+      [option](std::string& text) -> std::string {
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        const double number = std::strtod(begin, &end);
+        std::string unit(end == begin ? "" : end);
+        unit.erase(0, unit.find_first_not_of(' '));
+        unit.erase(unit.find_last_not_of(' ') + 1);
+        const std::string units = colibri::AcceptedUnits(colibri::Dimension::kTime);
+        double seconds = 0.0;
+        if (end == begin || !std::isfinite(number))
+          return "'" + text + "' is not a time (a number with an optional unit: " + units + ")";
+        if (!colibri::ConvertToSi(number, unit, colibri::Dimension::kTime, &seconds))
+          return "'" + text + "' has unit '" + unit + "'; accepted: " + units +
+                 " (or none, for s)";
+        if (!(seconds > 0.0)) return "must be > 0 s, got '" + text + "'";
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", seconds);
+        text = buf;
+        return "";
+      },
+      "", option);
+}
+
 struct Options {
   std::string out_dir, aircraft, disk;
   double duration = 10.0;
@@ -270,6 +304,8 @@ struct Options {
 int Run(const Options& opt) {
   namespace fs = std::filesystem;
   fs::create_directories(opt.out_dir);
+  std::printf("trv80_example: %s and %s, responses of %g s, results to %s\n",
+              opt.aircraft.c_str(), opt.disk.c_str(), opt.duration, opt.out_dir.c_str());
   const auto path = [&](const std::string& f) { return (fs::path(opt.out_dir) / f).string(); };
   std::ofstream timings(path("timings.csv"));
   timings << "step,wall_seconds,note\n";
@@ -427,31 +463,35 @@ int main(int argc, char** argv) {
   Options opt;
   opt.aircraft = std::string(TRV80_DIR) + "/trv80.urdf";
   opt.disk = std::string(TRV80_DIR) + "/trv80_disk.urdf";
-  const char* usage =
-      "usage: trv80_example OUT_DIR [--duration T] [--aircraft FILE] [--disk FILE]\n";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--duration" && has_value) {
-      char* end = nullptr;
-      opt.duration = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(opt.duration > 0.0)) {
-        std::fprintf(stderr, "trv80_example: --duration needs a positive number of seconds\n");
-        return 2;
-      }
-    } else if (a == "--aircraft" && has_value) {
-      opt.aircraft = argv[++i];
-    } else if (a == "--disk" && has_value) {
-      opt.disk = argv[++i];
-    } else if (opt.out_dir.empty() && !a.empty() && a[0] != '-') {
-      opt.out_dir = a;
-    } else {
-      std::fprintf(stderr, "%s", usage);
-      return 2;
-    }
-  }
-  if (opt.out_dir.empty()) {
-    std::fprintf(stderr, "%s", usage);
+  CLI::App app{"The TRV-80 example: hover trims, the responses to each pilot input and the hover\n"
+               "linear models of the aircraft with individual-blade rotors and with disk rotors,\n"
+               "written to OUT_DIR (examples/trv80/README.md describes the files).",
+               "trv80_example"};
+  app.add_option("OUT_DIR", opt.out_dir, "folder for the result files (created if missing)")
+      ->required();
+  app.add_option("--duration", opt.duration,
+                 "length of each response: a time with an optional unit (10s, 3000ms; no unit: "
+                 "seconds); default 10 s")
+      ->transform(TimeInSeconds("--duration"))
+      ->option_text("T[UNIT]");
+  app.add_option("--aircraft", opt.aircraft,
+                 "the aircraft with individual-blade rotors (default: trv80.urdf of this "
+                 "example's source folder)")
+      ->check(CLI::ExistingFile)
+      ->option_text("FILE");
+  app.add_option("--disk", opt.disk,
+                 "the same aircraft with disk rotors (default: trv80_disk.urdf of this "
+                 "example's source folder)")
+      ->check(CLI::ExistingFile)
+      ->option_text("FILE");
+  app.footer("Exit status: 0 done, 1 a run-time error or a 10 s response that has not settled, "
+             "2 a bad command line.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help: printed to stdout, status 0
+  } catch (const CLI::ParseError& e) {
+    (void)app.exit(e);  // CLI11's message on stderr
     return 2;
   }
   try {

@@ -11,6 +11,8 @@
 //   usage: trv80_stand_figures OUT_DIR [STAND_DIR]
 //
 // STAND_DIR (default: this source folder) holds the three description files.
+// The command line is CLI11's: --help lists the arguments, a bad command line
+// exits 2 with CLI11's message.
 // Writes to OUT_DIR:
 //   trim_2500rpm.csv         trim at exactly 2500 RPM, the voltage solved for
 //                            (one row per rotor model)
@@ -33,6 +35,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "colibri/colibri.hpp"
 
@@ -251,12 +255,26 @@ int Run(const std::string& out_dir, const std::string& stand_dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: %s OUT_DIR [STAND_DIR]\n", argv[0]);
+  std::string out_dir, stand_dir = TRV80_STAND_DIR;
+  CLI::App app{"The data of the HeliUM report's Figures 8 and 9 and trv80.md's derived check,\n"
+               "redone for one TRV-80 rotor with a DC motor on a hover stand: four CSV files\n"
+               "in OUT_DIR (examples/trv80_rotor_stand/README.md describes them).",
+               "trv80_stand_figures"};
+  app.add_option("OUT_DIR", out_dir, "folder for the CSV files (created if missing)")->required();
+  app.add_option("STAND_DIR", stand_dir,
+                 "folder holding the stand's .urdf files (default: this example's source "
+                 "folder)")
+      ->check(CLI::ExistingDirectory);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help: printed to stdout, status 0
+  } catch (const CLI::ParseError& e) {
+    (void)app.exit(e);  // CLI11's message on stderr
     return 2;
   }
   try {
-    return Run(argv[1], argc == 3 ? argv[2] : TRV80_STAND_DIR);
+    return Run(out_dir, stand_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "trv80_stand_figures: error: %s\n", e.what());
     return 1;
