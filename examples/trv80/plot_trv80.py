@@ -8,6 +8,7 @@ means), DIR/response_<input>_disk.csv (disk rotors) and DIR/eigenvalues.csv
 written by trv80_example and writes DIR/response_<input>.png (the disk
 model's body states dotted in grey) and DIR/eigenvalues.png.
 """
+import argparse
 import csv
 import pathlib
 import sys
@@ -105,10 +106,15 @@ def plot_eigenvalues(directory):
 
 
 def main():
-    if len(sys.argv) != 2:
-        print(__doc__, file=sys.stderr)
-        return 2
-    directory = pathlib.Path(sys.argv[1])
+    ap = argparse.ArgumentParser(
+        description=__doc__.split("\n\n")[0],
+        epilog="Reads the CSV files trv80_example writes into DIR and writes the PNG figures "
+               "next to them.")
+    ap.add_argument("directory", metavar="DIR", type=pathlib.Path,
+                    help="the folder trv80_example wrote (examples/trv80/results)")
+    directory = ap.parse_args().directory
+    if not directory.is_dir():
+        ap.error(f"no such folder: {directory}")  # exit status 2, like a bad argument
     for out in [plot_response(directory, c) for c in TITLES] + [plot_eigenvalues(directory)]:
         if out:
             print(f"wrote {out}")
