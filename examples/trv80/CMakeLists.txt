@@ -50,4 +50,16 @@ if(COLIBRI_BUILD_TESTS)
     STDERR "--aircraft: File does not exist: [^\n]*no_such.urdf")
   colibri_example_command_test(examples.trv80_example_refuses_an_unknown_option trv80_example 2
     ARGS out --steps 3 STDERR "not expected: 3 --steps")
+  # The committed results are in the current trim.json schema: the CLI reads
+  # results/trim.json back as the starting point of trv80.urdf (README.md,
+  # "Running it"); a format change that leaves them stale fails here.
+  if(TARGET colibri_cli)
+    colibri_example_command_test(examples.trv80_results_trim_reads_back colibri_cli 0
+      ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/trv80.urdf
+           --initial ${CMAKE_CURRENT_SOURCE_DIR}/results/trim.json --duration 0.02
+           --out ${CMAKE_CURRENT_BINARY_DIR}/results_initial
+      STDOUT "starting from [^\n]*results/trim.json"
+      FILE ${CMAKE_CURRENT_BINARY_DIR}/results_initial/time_history.csv
+      FILE_REGEX "^time,")
+  endif()
 endif()
