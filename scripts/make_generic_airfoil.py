@@ -44,8 +44,8 @@ with equal values, as colibri's periodic interpolation requires.
 
 Usage: scripts/make_generic_airfoil.py [output.csv]
 """
+import argparse
 import math
-import sys
 
 REYNOLDS = 3.0e6
 THICKNESSES = [0.12, 0.15, 0.18, 0.21, 0.24, 0.30]
@@ -86,7 +86,10 @@ def polar(t, alpha_deg):
 
 
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else "data/airfoils/generic_symmetric.csv"
+    ap = argparse.ArgumentParser(description="Writes the generic symmetric airfoil table.")
+    ap.add_argument("out", nargs="?", default="data/airfoils/generic_symmetric.csv",
+                    help="the CSV file to write (default: %(default)s)")
+    out = ap.parse_args().out
     alphas = list(range(-180, 181))
     with open(out, "w", encoding="ascii") as f:
         f.write("# Generic symmetric airfoil polars for colibri (written by scripts/make_generic_airfoil.py).\n")

@@ -7,6 +7,7 @@ Reads DIR/time_history.csv (header of names, second line of units) and every
 linear_model*.json in DIR and its subfolders, and writes DIR/time_history.png
 and DIR/eigenvalues.png.
 """
+import argparse
 import csv
 import json
 import pathlib
@@ -91,9 +92,10 @@ def plot_eigenvalues(directory):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    directory = pathlib.Path(sys.argv[1])
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("directory", type=pathlib.Path, help="a folder of colibri result files")
+    directory = ap.parse_args().directory
     if not directory.is_dir():
         sys.exit(f"plot_results.py: no such folder: {directory}")
     for out in (plot_history(directory), plot_eigenvalues(directory)):

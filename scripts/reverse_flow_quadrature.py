@@ -8,6 +8,7 @@ models' rule -- Gauss-Legendre in r on [0, 1], uniform azimuths -- to the exact
 integrands, with |.| and sgn smoothed as aero/section.hpp does (band 1e-3),
 and prints the relative error of each integral. Pure Python, no packages.
 """
+import argparse
 import math
 def gauss(n):
     xs=[];ws=[]
@@ -35,7 +36,6 @@ def Q_L(mu): return 0.5-mu**2/4                        # <∫ r sgn u>
 def H_D(mu): return mu/2+mu**3/8                       # <sinψ ∫ u|u|>
 def H_T(mu): return mu/2-2*mu**2/(3*math.pi)           # <sinψ ∫ |u|>
 def H_L(mu): return mu/2                               # <sinψ ∫ sgn u>
-import sys
 def rule(mu,nr,npsi,eps):
     g=gauss(nr); s=dict(IT=0,IL=0,QD=0,QT=0,QL=0,HD=0,HT=0,HL=0)
     for k in range(npsi):
@@ -68,10 +68,13 @@ def ref(mu):
                 psi=a+(b-a)*x; o=radial(math.sin(psi))
                 for k in s: s[k]+=w*(b-a)*o[k]/(2*math.pi)
     return s
+ap=argparse.ArgumentParser(description="Reverse-flow quadrature check.")
+ap.add_argument("--reference",action="store_true",help="also compare the closed form with the split reference")
+args=ap.parse_args()
 cf=lambda mu: dict(IT=I_T(mu),IL=I_L(mu),QD=Q_D(mu),QT=Q_T(mu),QL=Q_L(mu),HD=H_D(mu),HT=H_T(mu),HL=H_L(mu))
 for mu in (0.4,0.7,1.0):
     c=cf(mu)
-    if len(sys.argv)>1:
+    if args.reference:
         rf=ref(mu); print('mu',mu,'closed form vs split reference', {k:'%.1e'%(rf[k]-c[k]) for k in c})
     for nr,npsi in [(64,720),(32,360),(16,180)]:
         q=rule(mu,nr,npsi,1e-3)

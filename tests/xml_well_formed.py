@@ -2,11 +2,14 @@
 """Every description and component file colibri ships is well-formed,
 namespace-aware XML (tinyxml2, which colibri and urdfdom use, is lenient: it
 accepts "--" inside comments and undeclared prefixes; other tools do not)."""
+import argparse
 import glob
 import sys
 import xml.dom.minidom
 
-root = sys.argv[1]
+ap = argparse.ArgumentParser(description=__doc__)
+ap.add_argument("root", help="the source tree")
+root = ap.parse_args().root
 files = sorted(
     glob.glob(f"{root}/examples/**/*.urdf", recursive=True)
     + glob.glob(f"{root}/examples/**/*.xml", recursive=True)

@@ -19,6 +19,7 @@ then checks:
 Every comparison is exact: the same doubles went through different writers.
 """
 
+import argparse
 import csv
 import json
 import pathlib
@@ -171,9 +172,13 @@ def check_v73_history(out, ref):
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit(__doc__)
-    writer, out, urdf = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3]
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("writer", help="the program that writes the files (write_result_files)")
+    ap.add_argument("out", type=pathlib.Path, help="the folder to write them to")
+    ap.add_argument("urdf", help="the aircraft description")
+    a = ap.parse_args()
+    writer, out, urdf = a.writer, a.out, a.urdf
     subprocess.run([writer, str(out), urdf], check=True)
     ref = json.loads((out / "time_history_reference.json").read_text())
     check_linear_model(out)
