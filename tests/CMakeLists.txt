@@ -113,9 +113,14 @@ endif()
 foreach(doc README.md docs/plugins.md docs/cli.md examples/custom_motor_plugin/README.md
             examples/trv80/README.md examples/trv80_rotor_stand/README.md)
   string(REGEX REPLACE "[/.]" "_" doc_id "${doc}")
+  set(doc_skips "")
+  if(doc STREQUAL "README.md")
+    # The README opens with the two commands of a fresh machine, which .ci/run runs.
+    set(doc_skips "--skip-block" "1=the two commands of a fresh machine: .ci/run runs them")
+  endif()
   add_test(NAME docs.commands.${doc_id}
            COMMAND ${COLIBRI_DOC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
-                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${doc})
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${doc} ${doc_skips})
   set_tests_properties(docs.commands.${doc_id} PROPERTIES TIMEOUT 1200)
 endforeach()
 set_tests_properties(docs.commands.examples_trv80_README_md PROPERTIES LABELS slow)

@@ -12,10 +12,13 @@ command can neither read nor write the user's files.
 
 A block that must not run here is preceded, on the line just before its
 fence, by ``<!-- doc-test: skip REASON -->``; the reason is required (for
-example the test that covers it instead). Blocks in other languages (cpp,
+example the test that covers it instead). Where no such line may stand (the
+README's first block, which must open the file), ``--skip-block N=REASON``
+skips the N-th sh/bash block (from 1) of the file instead. Blocks in other languages (cpp,
 xml, text, cmake) are not commands and are not run.
 
 usage: doc_commands.py SOURCE_DIR BUILD_DIR FILE.md [--timeout SECONDS]
+                        [--skip-block N=REASON ...]
 exit status: 0 when every block ran with status 0 (or was skipped with a
 reason), 1 otherwise, with the block, its line and its output on stderr.
 """
@@ -77,11 +80,25 @@ def main():
     ap.add_argument("build")
     ap.add_argument("markdown")
     ap.add_argument("--timeout", type=float, default=900.0)
+    ap.add_argument("--skip-block", action="append", default=[], metavar="N=REASON")
     a = ap.parse_args()
+    skip_blocks = {}
+    for item in a.skip_block:
+        n, _, reason = item.partition("=")
+        if not n.isdigit() or not reason.strip():
+            ap.error(f"--skip-block wants N=REASON, got '{item}'")
+        skip_blocks[int(n)] = reason.strip()
 
     md = os.path.join(a.source, a.markdown)
     todo = list(blocks(md))
     shell = [b for b in todo if b[1] in ("sh", "bash")]
+    for n, reason in skip_blocks.items():
+        if n > len(shell):
+            print(f"{a.markdown}: --skip-block {n}: the file has {len(shell)} sh/bash blocks",
+                  file=sys.stderr)
+            return 1
+        line, lang, text, _ = shell[n - 1]
+        shell[n - 1] = (line, lang, text, reason)
     if not shell:
         print(f"{a.markdown}: no sh/bash blocks", file=sys.stderr)
         return 1
