@@ -138,3 +138,8 @@ endforeach()
 add_test(NAME docs.harness_runs_blocks_in_order_in_one_folder
          COMMAND ${COLIBRI_DOC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} tests/docs/fixtures/passing.md)
+# --skip-block: the failing fixture's second block skipped by number passes.
+add_test(NAME docs.harness_skips_a_block_by_number
+         COMMAND ${COLIBRI_DOC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_commands.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} tests/docs/fixtures/failing_block.md
+                 --skip-block "2=the fixture's failing block")
