@@ -459,10 +459,16 @@ std::string StructureAdvice(const Problem<Sys>& p, const TrimSpec& spec) {
     if (!ac.state(i).clock.empty()) return 5;
     return ac.state(i).kind == StateKind::kDifferential ? 3 : 4;
   };
-  const char kind_char[] = {'s', 'i', 'p'};
+  // One letter per Kind, in its order (a free derivative is its state's 'd').
+  const char kind_char[] = {'s', 'i', 'p', 'd'};
+  static_assert(sizeof(kind_char) == static_cast<size_t>(Kind::kDerivative) + 1,
+                "a letter for every Kind of unknown");
   for (const Unknown& u : p.unknowns) {
     const bool freed = u.kind == Kind::kParam || (u.kind == Kind::kState && Contains(spec.free, u.name));
-    const std::string toggle = (freed ? "drop --free " : "--fix ") + u.name;
+    // A free derivative is undone by dropping its --free-derivative.
+    const std::string toggle = u.kind == Kind::kDerivative
+                                   ? "drop --free-derivative " + ac.state(u.index).name
+                                   : (freed ? "drop --free " : "--fix ") + u.name;
     cols.push_back({u.name, kind_char[static_cast<int>(u.kind)], true, toggle,
                     priority(u.kind, u.index, toggle)});
   }

@@ -10,7 +10,7 @@ namespace {
 constexpr size_t kListed = 10;  // names listed per group before "... and N more"
 
 const char* KindName(char kind) {
-  return kind == 'i' ? "input" : (kind == 'p' ? "parameter" : "state");
+  return kind == 'i' ? "input" : kind == 'p' ? "parameter" : kind == 'd' ? "free derivative" : "state";
 }
 
 // By priority; equal priorities in the order given.

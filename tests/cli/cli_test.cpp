@@ -637,6 +637,18 @@ fs::path QuadrotorVariant(const fs::path& dir, bool remove_sas) {
   return p;
 }
 
+// A free derivative is an unknown like the others in the explanation of a
+// problem that is not square: on the TRV-80 stand with the voltage free,
+// freeing d/dt(motor1.omega) (and holding motor1.omega) keeps 23 unknowns for
+// 22 rows, and dropping the --free-derivative is one of the ways out.
+TEST(Cli, InfoExplainsAFreeDerivativeLikeAnyUnknown) {
+  const CliRun r = Cli("info " + kMotorStand + " --free-derivative motor1.omega");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(Has(r.out, "23 unknowns but 22 equations")) << r.out;
+  EXPECT_TRUE(Has(r.out, "drop --free-derivative motor1.omega (free derivative)")) << r.out;
+  EXPECT_TRUE(Has(r.out, "--fix motor1.voltage")) << r.out;
+}
+
 TEST(Cli, LinearizeLabelsTheSasOnlyWhereThereIsOne) {
   const fs::path out = Scratch("sas");
   auto label = [&](const std::string& args) {

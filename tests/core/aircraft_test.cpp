@@ -28,6 +28,14 @@ void* operator new(std::size_t n) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+// The nothrow forms too (std::stable_sort's temporary buffer uses them and
+// frees through the plain delete above): with only the plain ones replaced,
+// AddressSanitizer's own nothrow new would be paired with free.
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  if (g_counting.load()) ++g_allocations;
+  return std::malloc(n ? n : 1);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace {
 

@@ -18,7 +18,7 @@ namespace colibri::internal {
 /// could become one.
 struct StructureColumn {
   std::string name;
-  char kind = 's';     ///< 's' state, 'i' input, 'p' parameter
+  char kind = 's';     ///< 's' state, 'i' input, 'p' parameter, 'd' free derivative
   bool unknown = false;///< an unknown of the problem as posed
   /// The command-line change that toggles it: for an unknown, what removes
   /// it ("--fix NAME", "drop --free NAME"); for a candidate, what adds it
