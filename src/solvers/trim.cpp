@@ -53,6 +53,17 @@ struct Problem {
   int num_equations() const { return static_cast<int>(rows.size() + targets.size()); }
   int num_unknowns() const { return static_cast<int>(unknowns.size()); }
 
+  /// The value an unknown has in `op` (the inverse of Apply).
+  static double ValueIn(const OperatingPoint& op, const Unknown& u) {
+    switch (u.kind) {
+      case Kind::kState: return op.x[u.index];
+      case Kind::kInput: return op.u[u.index];
+      case Kind::kParam: return op.p[u.index];
+      case Kind::kDerivative: return op.xdot[u.index];
+    }
+    return 0.0;
+  }
+
   void Apply(const double* y, OperatingPoint* op) const {
     for (int k = 0; k < num_unknowns(); ++k) {
       const Unknown& u = unknowns[k];
@@ -513,9 +524,7 @@ std::string StructureAdvice(const Problem<Sys>& p, const TrimSpec& spec) {
   std::vector<double> y0(n), y(n), res(m), jac(static_cast<size_t>(m) * n);
   for (int k = 0; k < n; ++k) {
     const Unknown& u = wide.unknowns[k];
-    const double v = u.kind == Kind::kState ? p.base.x[u.index]
-                     : u.kind == Kind::kInput ? p.base.u[u.index] : p.base.p[u.index];
-    y0[k] = std::min(std::max(v, u.lower), u.upper);
+    y0[k] = std::min(std::max(Problem<Sys>::ValueIn(p.base, u), u.lower), u.upper);
   }
   std::vector<std::vector<char>> nz(m, std::vector<char>(n, 0));
   bool evaluated = false;
@@ -643,14 +652,8 @@ TrimResult TrimImpl(const Sys& sys, const Aircraft& ac, const TrimSpec& spec,
   std::vector<double> y(p.num_unknowns());
   for (int k = 0; k < p.num_unknowns(); ++k) {
     const Unknown& u = p.unknowns[k];
-    double v = 0.0;
-    switch (u.kind) {
-      case Kind::kState: v = p.base.x[u.index]; break;
-      case Kind::kInput: v = p.base.u[u.index]; break;
-      case Kind::kParam: v = p.base.p[u.index]; break;
-      case Kind::kDerivative: v = p.base.xdot[u.index]; break;  // the condition's ẋ_trim
-    }
-    y[k] = std::min(std::max(v, u.lower), u.upper);
+    // A free derivative starts from the condition's ẋ_trim.
+    y[k] = std::min(std::max(p.ValueIn(p.base, u), u.lower), u.upper);
   }
   ceres::Problem problem;
   auto* cost = new TrimCost<Sys>(p);
