@@ -106,11 +106,8 @@ bool UnitDimension(const std::string& unit, Dimension* d, double* si_factor) {
   std::string u = unit;
   for (char& c : u)
     if (c == ' ') c = '*';
-  using D = Dimension;
-  for (const D dim : {D::kNone, D::kLength, D::kArea, D::kAngle, D::kAngularVelocity, D::kVelocity,
-                      D::kAcceleration, D::kMass, D::kInertia, D::kStiffness,
-                      D::kTemperatureDifference, D::kDensity, D::kTime, D::kVoltage, D::kCurrent,
-                      D::kResistance, D::kInductance, D::kBackEmf, D::kViscousFriction}) {
+  for (int k = 0; k <= static_cast<int>(kLastDimension); ++k) {
+    const Dimension dim = static_cast<Dimension>(k);
     for (const Unit& e : Table(dim))
       if (u == e.name) {
         *d = dim;

@@ -55,7 +55,10 @@ std::string Slurp(const fs::path& p) {
 }
 
 fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("colibri_cli_test_" + name);
+  // The process id keeps concurrent runs (ctest -j, a second build's suite)
+  // out of each other's folders.
+  const fs::path d = fs::temp_directory_path() /
+                     ("colibri_cli_test_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   return d;
 }
@@ -63,7 +66,8 @@ fs::path Scratch(const std::string& name) {
 // Runs the built tool; stderr goes with stdout, or to `err` when
 // `separate_stderr` (then stderr is a file: not a terminal).
 CliRun Cli(const std::string& args, bool separate_stderr = false) {
-  const fs::path err_file = fs::temp_directory_path() / "colibri_cli_test_stderr.txt";
+  const fs::path err_file =
+      fs::temp_directory_path() / ("colibri_cli_test_stderr_" + std::to_string(getpid()) + ".txt");
   const std::string cmd = std::string(COLIBRI_CLI_PATH) + " " + args +
                           (separate_stderr ? " 2>" + err_file.string() : std::string(" 2>&1"));
   FILE* p = popen(cmd.c_str(), "r");
@@ -824,9 +828,12 @@ TEST(Cli, InitialTakesAMissingDriftingStateAtItsDeclaredValueAndSaysSo) {
 // TRV-80 stand with its motor voltage fixed at 14 V, above the 13.70 V that
 // 2500 rpm needs (examples/trv80_rotor_stand/README.md), and the rotor speed's
 // derivative left free: the speed is held at its guess, the nominal 2500 rpm,
-// so the motor accelerates, d/dt(motor1.omega) > 0 (the value itself is the
-// solver's, checked against the motor's row in tests/solvers); the file
-// carries it under free_derivatives and as that state's derivative.
+// and d/dt(motor1.omega) comes from the motor's own row (report eq. (1),
+// plugins/malpica_dc_motor): (I_r + J r²) Ω̇ = K_e i − Q_A − B Ω with
+// i = (V − K_e Ω)/R_a, and K_e = 0.05 V s/rad, R_a = 0.05 ohm, B = 1e-5 N m s/rad,
+// J = 1e-4 kg m², r = 1, I_r = 0.0038 kg m² from trv80_rotor_stand.urdf; Q_A
+// and Ω are the file's own rotor entry. Tolerance: the trim's scaled residual
+// (1e-8 of the row scale, ~13 N m) over the inertia 0.0039 kg m² → 3e-5 rad/s².
 TEST(Cli, FreeDerivativeIsSolvedAndWrittenToTrimJson) {
   const fs::path out = Scratch("free_derivative");
   const CliRun r = Cli("trim " + kMotorStand +
@@ -836,8 +843,14 @@ TEST(Cli, FreeDerivativeIsSolvedAndWrittenToTrimJson) {
   EXPECT_TRUE(Has(r.out, "d/dt(motor1.omega)")) << r.out;
   const json j = ReadJson(out / "trim.json");
   const double rate = j.at("free_derivatives").at("motor1.omega");
-  EXPECT_GT(rate, 0.0);
   EXPECT_EQ(j.at("state_derivatives").at("motor1.omega"), rate);
+  const double omega = j.at("states").at("motor1.omega");
+  EXPECT_DOUBLE_EQ(omega, 2500.0 * M_PI / 30.0);  // held at the nominal speed
+  const double torque = Rotor(j, "rotor1").at("torque");
+  const double ke = 0.05, ra = 0.05, b = 1e-5, inertia = 0.0038 + 1e-4;
+  const double current = (14.0 - ke * omega) / ra;
+  EXPECT_NEAR(rate, (ke * current - torque - b * omega) / inertia, 3e-5);
+  EXPECT_GT(rate, 0.0);  // 14 V is more than the held speed needs: it accelerates
 }
 
 TEST(Cli, TrimSolvesForAMotorParameter) {

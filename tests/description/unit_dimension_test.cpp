@@ -56,3 +56,26 @@ TEST(UnitDimension, UnitsWithoutADimensionTableAreNotMapped) {
 }
 
 }  // namespace
+
+namespace {
+// Every dimension's own SI unit (SiUnit) maps back to that dimension with the
+// factor 1 exactly: the look-up covers every Dimension up to kLastDimension,
+// so a dimension added to the enum cannot be left out of it. The blade's
+// first moment of mass (kg*m; 1 g*cm = 1e-3 kg × 1e-2 m = 1e-5 kg m) is the
+// one added with flap_moment.
+TEST(UnitDimension, EveryDimensionsSiUnitMapsBack) {
+  for (int k = 1; k <= static_cast<int>(colibri::kLastDimension); ++k) {
+    const auto dim = static_cast<colibri::Dimension>(k);
+    colibri::Dimension d{};
+    double f = 0.0;
+    ASSERT_TRUE(colibri::UnitDimension(colibri::SiUnit(dim), &d, &f)) << colibri::SiUnit(dim);
+    EXPECT_EQ(d, dim) << colibri::SiUnit(dim);
+    EXPECT_EQ(f, 1.0) << colibri::SiUnit(dim);
+  }
+  colibri::Dimension d{};
+  double f = 0.0;
+  ASSERT_TRUE(colibri::UnitDimension("g*cm", &d, &f));
+  EXPECT_EQ(d, colibri::Dimension::kFirstMoment);
+  EXPECT_DOUBLE_EQ(f, 1e-5);
+}
+}  // namespace

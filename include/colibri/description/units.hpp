@@ -28,6 +28,9 @@ enum class Dimension {
   kViscousFriction,  ///< N*m*s/rad
   kFirstMoment,      ///< kg*m, g*cm, slug*ft, lb*ft (a mass moment, e.g. a blade's S_beta)
 };
+/// The last Dimension: every value from kNone to it is a dimension (loops over
+/// all of them use it; a new dimension goes at the end and moves it).
+inline constexpr Dimension kLastDimension = Dimension::kFirstMoment;
 
 /// The SI unit of a dimension, as written in messages ("m", "rad/s", ...).
 std::string SiUnit(Dimension d);
