@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reverse-flow closed forms and quadrature errors for tests/blocks/reverse_flow_test.cpp.
+"""Reverse-flow closed forms and quadrature errors for tests/components/reverse_flow_test.cpp.
 
 For a rigid, untwisted rotor with u_T = r + mu sin(psi) (units of Omega R) it
 (1) checks each closed form of the test's header against a direct integration

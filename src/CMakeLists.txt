@@ -5,11 +5,11 @@ add_library(colibri
   core/library_location.cpp
   core/aircraft.cpp
   core/names.cpp
-  blocks/rigid_body.cpp
-  blocks/disk_rotor.cpp
-  blocks/inflow.cpp
-  blocks/mixer.cpp
-  blocks/blade_element_rotor.cpp
+  components/rigid_body.cpp
+  components/disk_rotor.cpp
+  components/inflow.cpp
+  components/mixer.cpp
+  components/blade_element_rotor.cpp
   aero/airfoil.cpp
   solvers/trim.cpp
   solvers/trim_structure.cpp
@@ -20,10 +20,10 @@ add_library(colibri
   solvers/eigen_linear_solver.cpp
   io/results.cpp
   io/mat_files.cpp
-  description/units.cpp
+  core/units.cpp
   description/urdf_reader.cpp
   description/parse_aircraft.cpp
-  propulsion/propulsion_model.cpp
+  components/propulsion_model.cpp
   plugin/plugin_loader.cpp
 )
 add_library(colibri::colibri ALIAS colibri)

@@ -21,7 +21,7 @@ endif()
 # enables it for this folder.)
 if(COLIBRI_BUILD_TESTS)
   # The duration is given with a unit, 3000 ms = 3 s (the ms of
-  # colibri/description/units.hpp): the program says it runs 3 s responses
+  # colibri/core/units.hpp): the program says it runs 3 s responses
   # and timings.csv records 3 s simulated.
   colibri_example_command_test(examples.trv80_runs trv80_example 0
     ARGS ${CMAKE_CURRENT_BINARY_DIR}/results --duration 3000ms

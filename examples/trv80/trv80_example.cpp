@@ -269,7 +269,7 @@ void PrintRotorModes(const colibri::LinearModel& lm, double omega) {
 
 // A CLI11 transform for a time given with an optional unit ("10s", "3000 ms",
 // "10": seconds): the text becomes its value in seconds (colibri::ConvertToSi
-// with the units of colibri/description/units.hpp), which must be > 0. CLI11
+// with the units of colibri/core/units.hpp), which must be > 0. CLI11
 // reports a refusal as "OPTION: message" (exit status 2, main).
 CLI::Validator TimeInSeconds(const std::string& option) {
   return CLI::Validator(

@@ -33,6 +33,12 @@ int Block::DeclareRef(std::string name, RefKind kind) {
   return num_refs() - 1;
 }
 
+int Block::DeclareCommand(CommandSpec spec) {
+  const int i = DeclareRef(spec.signal);
+  facts_.commands.push_back(std::move(spec));
+  return i;
+}
+
 int Block::DeclareOutput(OutputSpec spec) {
   outputs_.push_back(std::move(spec));
   return num_outputs() - 1;

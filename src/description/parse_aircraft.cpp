@@ -15,7 +15,7 @@
 #include "colibri/core/errors.hpp"
 #include "colibri/core/rotation.hpp"
 #include "colibri/description/aircraft_description.hpp"
-#include "colibri/description/units.hpp"
+#include "colibri/core/units.hpp"
 #include "internal.hpp"
 
 namespace colibri {

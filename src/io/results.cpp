@@ -15,14 +15,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "colibri/blocks/blade_element_rotor.hpp"
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/mixer.hpp"
-#include "colibri/blocks/rigid_body.hpp"
-#include "colibri/blocks/rotor_block.hpp"
-#include "colibri/blocks/sas.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/mixer.hpp"
+#include "colibri/components/rigid_body.hpp"
+#include "colibri/components/rotor.hpp"
+#include "colibri/components/sas.hpp"
 #include "colibri/core/errors.hpp"
-#include "colibri/propulsion/propulsion_model.hpp"
+#include "colibri/components/propulsion_model.hpp"
 #include "colibri/solvers/periodic.hpp"
 #include "colibri/version.hpp"
 
@@ -73,7 +73,7 @@ OrderedJson Rows(const Eigen::MatrixXd& m) {
 
 // What trim.json needs to know about a rotor block beyond its states and
 // outputs: its radius, the body it reads (density at the body's altitude,
-// RotorBlock::HubMotion) and its coaxial partner.
+// Rotor::HubMotion) and its coaxial partner.
 struct RotorGeometry {
   double radius = std::numeric_limits<double>::quiet_NaN();
   std::string body;
@@ -428,7 +428,7 @@ class Reader {
 
 bool IsBodyOrRotorState(const Aircraft& ac, int i) {
   const Block& b = ac.block(ac.state_block(i));
-  return dynamic_cast<const RigidBody*>(&b) || dynamic_cast<const RotorBlock*>(&b);
+  return dynamic_cast<const RigidBody*>(&b) || dynamic_cast<const Rotor*>(&b);
 }
 
 }  // namespace

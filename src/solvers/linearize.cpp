@@ -9,8 +9,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "colibri/blocks/mixer.hpp"
-#include "colibri/blocks/sas.hpp"
+#include "colibri/components/mixer.hpp"
+#include "colibri/components/sas.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/solvers/periodic.hpp"
 

@@ -11,7 +11,7 @@
 
 #include <ceres/ceres.h>
 
-#include "colibri/blocks/sas.hpp"
+#include "colibri/components/sas.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/solvers/periodic.hpp"
 #include "internal/trim_structure.hpp"

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <string>
 
-#include "colibri/blocks/blade_element_rotor.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 #include "colibri/colibri.hpp"
 #include "colibri/core/errors.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "colibri/description/units.hpp"
+#include "colibri/core/units.hpp"
 
 namespace {
 
@@ -38,6 +38,10 @@ TEST(UnitDimension, DeclaredUnitsMapToTheirDimension) {
       {"N*m*s/rad", Dimension::kViscousFriction, 1.0},
       {"kg*m^2", Dimension::kInertia, 1.0},
       {"kg m^2", Dimension::kInertia, 1.0},  // a space separates factors like '*'
+      {"rad^2/s^2", Dimension::kSquaredAngularVelocity, 1.0},
+      {"kW", Dimension::kPower, 1000.0},
+      {"A*h", Dimension::kCharge, 3600.0},   // 1 A for 3600 s
+      {"mA*h", Dimension::kCharge, 3.6},     // 1e-3 A for 3600 s
   };
   for (const Expected& e : cases) {
     Dimension d = Dimension::kMass;

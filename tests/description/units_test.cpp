@@ -1,4 +1,4 @@
-// Units accepted in aircraft descriptions (src/description/units.cpp) against
+// Units accepted in aircraft descriptions (src/core/units.cpp) against
 // their exact definitions:
 //   1 in = 0.0254 m and 1 ft = 0.3048 m (international yard and pound, 1959),
 //   1 lb = 0.45359237 kg (same agreement),
@@ -14,7 +14,7 @@
 // the two differ by a few rounding errors, ≤ 4 ulp. Every comparison is
 // relative at 1e-15 (≈ 4.5 ulp of 2.2e-16).
 
-#include "colibri/description/units.hpp"
+#include "colibri/core/units.hpp"
 
 #include <gtest/gtest.h>
 

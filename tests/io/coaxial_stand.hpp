@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/rigid_body.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/rigid_body.hpp"
 #include "colibri/core/aircraft.hpp"
-#include "colibri/propulsion/propulsion_model.hpp"
+#include "colibri/components/propulsion_model.hpp"
 #include "colibri/solvers/trim.hpp"
 
 namespace colibri::testing {

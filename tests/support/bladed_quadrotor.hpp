@@ -26,7 +26,7 @@
 #include <memory>
 #include <string>
 
-#include "colibri/blocks/blade_element_rotor.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 #include "colibri/colibri.hpp"
 
 namespace bladed_quadrotor {

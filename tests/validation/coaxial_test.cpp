@@ -1,4 +1,4 @@
-// Coaxial interference (include/colibri/blocks/inflow.hpp, docs/theory.md §7.3,
+// Coaxial interference (include/colibri/components/inflow.hpp, docs/theory.md §7.3,
 // SPEC §5.5) validated against the coaxial facts of Harrington rotor 1
 // (R. D. Harrington, NACA TN-2318, 1951; ../shared/data/harrington_rotor1.md):
 // the pair (hubs 0.186 R apart, σ = 0.054 for both, C_T on one disk area, C_P
@@ -43,9 +43,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "colibri/blocks/blade_element_rotor.hpp"
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/inflow.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/inflow.hpp"
 #include "colibri/colibri.hpp"
 #include "colibri/description/aircraft_description.hpp"
 

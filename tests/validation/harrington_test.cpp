@@ -85,7 +85,7 @@
 #include <string>
 #include <vector>
 
-#include "colibri/blocks/blade_element_rotor.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 #include "colibri/colibri.hpp"
 #include "colibri/description/aircraft_description.hpp"
 

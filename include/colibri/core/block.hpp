@@ -27,11 +27,14 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "colibri/core/environment.hpp"
 #include "colibri/core/types.hpp"
+#include "colibri/core/units.hpp"
 
 namespace colibri {
 
@@ -55,6 +58,9 @@ struct StateSpec {
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   std::string description;
+  /// A command a mixer computes (its effector states): a linearization with
+  /// effector inputs promotes these to inputs, trim.json lists them.
+  bool effector = false;
 
   // ----- individual-blade rotors (SPEC §3, §6) --------------------------------
   /// This state is an azimuth clock ψ: its row is ψ̇ − Ω = 0, linear in ψ̇ with a
@@ -110,6 +116,79 @@ struct OutputSpec {
   std::string description;
 };
 
+/// A signal a block reads that something outside it must drive: a mixer
+/// effector or, where the block allows it, an aircraft input (SPEC §4).
+/// Declared with `Block::DeclareCommand`, which also declares the reference.
+/// The description builder checks every effector against the commands the
+/// blocks declare (its unit, its range) and reports a command nothing drives.
+struct CommandSpec {
+  std::string signal;                      ///< global name read, e.g. "rotor1.omega"
+  Dimension dimension = Dimension::kNone;  ///< the unit of its effector's gains, bias and limits
+  double min = -std::numeric_limits<double>::infinity();  ///< physical range [SI]
+  double max = std::numeric_limits<double>::infinity();
+  /// true: when no mixer effector drives it, it is an input of the aircraft
+  /// (a propulsion input, set by a trim, a signal or the user); false: it
+  /// needs a mixer effector.
+  bool input_if_unmixed = false;
+  std::string reader;    ///< who reads it: "rotor 'rotor1'", "the propulsion model 'm' of 'motor1'"
+  std::string declared;  ///< what it is: "throttle [-] in [0, 1]", "collective pitch [rad]"
+  std::string hint;      ///< what else satisfies it, for the message when nothing drives it
+};
+
+/// What a rotor model declares about itself (Rotor, components/rotor.hpp, fills
+/// it in): what result writers, a drive and a coaxial partner need to know.
+struct RotorFacts {
+  double radius = 0.0;     ///< m
+  int num_blades = 0;
+  double solidity = 0.0;   ///< blade area / disk area
+  std::string body;        ///< the rigid body it reads and loads
+  std::string thrust_state, torque_state;  ///< its thrust [N] and aerodynamic torque Q_A [N m]
+  /// What a drive's speed equation reads as the load on the shaft: Q_A, or
+  /// Q_A plus the blades' inertial torque (an individual-blade rotor).
+  std::string load_torque_state;
+  std::string speed_mode;    ///< "constant", "control" or "state" (SPEC §3)
+  std::string speed_signal;  ///< control: the effector; state: the drive's speed state
+  double omega_nominal = 0.0;  ///< rad/s
+  /// Polar inertia of everything spinning with Ω [kg m²], as a drive's speed
+  /// equation carries it (rotor_common.hpp).
+  double rotor_inertia = 0.0;
+  std::string coaxial_partner;  ///< empty when not in a coaxial pair
+  bool coaxial_upper = false;
+};
+
+/// What a drive (a propulsion model) declares: the rotor it turns and its speed state.
+struct DriveFacts {
+  std::string rotor;
+  std::string speed_state;  ///< e.g. "motor1.omega"
+};
+
+/// What a block declares about itself, beyond its rows, for the solvers, the
+/// description builder and the result writers — so that they treat a block by
+/// what it declares, never by its concrete type, and a plugin block like a
+/// built-in one.
+struct BlockFacts {
+  /// Mass the block carries [kg] that is not in the URDF links: a rigid
+  /// body's own mass, an individual-blade rotor's blades. Summed for the
+  /// aircraft's weight in trim.json and `colibri info`.
+  double carried_mass = 0.0;
+  std::string carried_mass_note;  ///< e.g. "blades", for listings
+  /// The rigid body whose load sources include this block (its Fx Fy Fz Mx My
+  /// Mz states, body axes about the CG); empty: loads no body.
+  std::string loads_body;
+  /// A feedback switch: the global name of a parameter that is 1 when the
+  /// block's feedback is engaged, 0 when not. A trim solves with it 0 (SPEC §4)
+  /// and a bare-airframe linear model sets it 0.
+  std::string engage_param;
+  /// (state, parameter) pairs: the parameter holds the state's value at the
+  /// trim point (a SAS's references), stored by the trim.
+  std::vector<std::pair<std::string, std::string>> trim_references;
+  /// The commands the block reads (DeclareCommand).
+  std::vector<CommandSpec> commands;
+  bool airframe = false;           ///< the rigid body of the aircraft (its 6-DoF states)
+  std::optional<RotorFacts> rotor;  ///< set by rotor models
+  std::optional<DriveFacts> drive;  ///< set by propulsion models
+};
+
 /// Per-evaluation information that is not a vector entry.
 struct EvalContext {
   double t = 0.0;
@@ -152,6 +231,8 @@ class Block {
   const std::vector<ParamSpec>& params() const { return params_; }
   const std::vector<RefSpec>& refs() const { return refs_; }
   const std::vector<OutputSpec>& outputs() const { return outputs_; }
+  /// What the block declares about itself beyond its rows (BlockFacts).
+  const BlockFacts& facts() const { return facts_; }
   int num_states() const { return static_cast<int>(states_.size()); }
   int num_params() const { return static_cast<int>(params_.size()); }
   int num_refs() const { return static_cast<int>(refs_.size()); }
@@ -181,6 +262,11 @@ class Block {
   int DeclareParam(ParamSpec spec);
   int DeclareRef(std::string name, RefKind kind = RefKind::kValue);
   int DeclareOutput(OutputSpec spec);
+  /// Declares a reference to a command (CommandSpec) and records the command
+  /// in facts(); returns the reference's local index.
+  int DeclareCommand(CommandSpec spec);
+  /// The facts, for a derived constructor to fill in.
+  BlockFacts& mutable_facts() { return facts_; }
   /// A declared state, for adjusting its scales in a derived constructor.
   StateSpec& mutable_state(int i) { return states_[i]; }
 
@@ -200,6 +286,7 @@ class Block {
   std::vector<ParamSpec> params_;
   std::vector<RefSpec> refs_;
   std::vector<OutputSpec> outputs_;
+  BlockFacts facts_;
 };
 
 /// Scratch memory for `CalcLocalJacobian` (sized once per block).

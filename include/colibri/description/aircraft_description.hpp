@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
-#include "colibri/blocks/blade_element_rotor.hpp"
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/mixer.hpp"
-#include "colibri/blocks/rigid_body.hpp"
-#include "colibri/blocks/sas.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/mixer.hpp"
+#include "colibri/components/rigid_body.hpp"
+#include "colibri/components/sas.hpp"
 #include "colibri/core/aircraft.hpp"
 #include "colibri/plugin/plugin_loader.hpp"
-#include "colibri/propulsion/propulsion_model.hpp"
+#include "colibri/components/propulsion_model.hpp"
 #include "colibri/solvers/trim.hpp"
 
 namespace colibri {

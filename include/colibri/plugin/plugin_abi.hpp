@@ -20,7 +20,7 @@
 #include <cstdint>
 
 #include "colibri/core/block.hpp"
-#include "colibri/propulsion/propulsion_model.hpp"
+#include "colibri/components/propulsion_model.hpp"
 
 /// Bumped whenever the manifest or the types crossing the boundary change.
 /// 2: PropulsionModel takes a DriveInertia (J r² and s J r) and declares

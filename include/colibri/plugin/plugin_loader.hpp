@@ -37,7 +37,8 @@
 #include <vector>
 
 #include "colibri/core/aircraft.hpp"
-#include "colibri/propulsion/propulsion_model.hpp"
+#include "colibri/registry/component.hpp"
+#include "colibri/components/propulsion_model.hpp"
 
 namespace colibri {
 
@@ -140,6 +141,17 @@ class PluginRegistry {
   /// "<config.name>.<declared input name>". Errors (unknown or missing
   /// parameters, ...) come back as ConfigError with the plugin's message.
   BlockPtr Create(const std::string& model, const PropulsionConfig& config) const;
+
+  /// The component kind a plugin provides for a description element and the
+  /// value of its `model` attribute ("" if none): a propulsion model as the
+  /// kind of `<colibri:propulsion model="...">` (MakePropulsionKind), or a
+  /// kind a plugin registers for an element of its own. nullptr if no plugin
+  /// provides that element; for an element plugins provide but not that
+  /// model, a ConfigError listing where it looked and what it found (as Find).
+  std::shared_ptr<const ComponentKind> FindKind(const std::string& element,
+                                                const std::string& model) const;
+  /// The description elements the plugins found provide, e.g. "colibri:propulsion".
+  std::vector<std::string> Elements() const;
 
  private:
   struct Library;

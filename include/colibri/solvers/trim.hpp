@@ -16,20 +16,11 @@
 #include <vector>
 
 #include "colibri/core/aircraft.hpp"
+#include "colibri/core/flight_condition.hpp"
 #include "colibri/core/progress.hpp"
 #include "colibri/solvers/periodic.hpp"
 
 namespace colibri {
-
-/// Steady flight condition. Speeds are relative to the air mass.
-struct FlightCondition {
-  double airspeed = 0.0;    ///< m/s; 0 is hover (or a vertical climb)
-  double climb_rate = 0.0;  ///< m/s, positive up
-  double sideslip = 0.0;    ///< rad (forward flight only)
-  double turn_rate = 0.0;   ///< rad/s, ψ̇ (positive: turning right)
-  double heading = 0.0;     ///< rad: air-relative course in forward flight, heading in hover
-  double altitude = std::numeric_limits<double>::quiet_NaN();  ///< m; NaN keeps the guess
-};
 
 struct TrimSpec {
   std::string body = "body";  ///< the rigid body whose states the condition sets

@@ -1,4 +1,4 @@
-#include "colibri/blocks/disk_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
 
 #include <cmath>
 
@@ -38,7 +38,7 @@ void Require(bool ok, const std::string& rotor, const std::string& what) {
 }
 }  // namespace
 
-DiskRotor::DiskRotor(DiskRotorConfig config) : RotorBlock(config.name), config_(std::move(config)) {
+DiskRotor::DiskRotor(DiskRotorConfig config) : Rotor(config.name), config_(std::move(config)) {
   DiskRotorConfig& c = config_;
   const std::string& n = name();
   SetUpRotor(c);
@@ -109,6 +109,7 @@ DiskRotor::DiskRotor(DiskRotorConfig config) : RotorBlock(config.name), config_(
   DeclareSpeedState(c);
   DeclareRotorInputs(c, c.flap == FlapModel::kHinged && c.body_accelerations);
   DeclareRotorOutputs("");
+  DeclareRotorFacts(c, sigma_, c.rotor_inertia);
 }
 
 COLIBRI_DEFINE_AUTODIFF_BLOCK(DiskRotor)

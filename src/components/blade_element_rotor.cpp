@@ -1,4 +1,4 @@
-#include "colibri/blocks/blade_element_rotor.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@ void Require(bool ok, const std::string& rotor, const std::string& what) {
 }  // namespace
 
 BladeElementRotor::BladeElementRotor(BladeElementRotorConfig config)
-    : RotorBlock(config.name), config_(std::move(config)) {
+    : Rotor(config.name), config_(std::move(config)) {
   BladeElementRotorConfig& c = config_;
   const std::string& n = name();
   SetUpRotor(c);
@@ -259,6 +259,8 @@ BladeElementRotor::BladeElementRotor(BladeElementRotorConfig config)
   DeclareOutput({n + ".beta0", "rad", "coning, multiblade (1/Nb) sum beta_k"});
   DeclareOutput({n + ".beta1c", "rad", "multiblade (2/Nb) sum beta_k cos psi_k"});
   DeclareOutput({n + ".beta1s", "rad", "multiblade (2/Nb) sum beta_k sin psi_k"});
+  // The drive's load is load_torque; the rotor owns its blades' mass.
+  DeclareRotorFacts(c, sigma_, c.rotor_inertia, n + ".load_torque", c.num_blades * c.blade_mass);
 }
 
 COLIBRI_DEFINE_AUTODIFF_BLOCK(BladeElementRotor)

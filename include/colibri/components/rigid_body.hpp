@@ -76,4 +76,4 @@ class RigidBody final : public Block {
 
 }  // namespace colibri
 
-#include "colibri/blocks/rigid_body_impl.hpp"
+#include "colibri/components/rigid_body_impl.hpp"

@@ -43,8 +43,12 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+#include <memory>
+
+#include "colibri/core/aircraft.hpp"
 #include "colibri/core/block.hpp"
-#include "colibri/description/units.hpp"
+#include "colibri/core/units.hpp"
 
 namespace colibri {
 
@@ -128,6 +132,14 @@ struct PropulsionConfig {
   /// PropulsionInputSpec when created through a PluginRegistry (which fills it
   /// in), "<name>.voltage" when the model is constructed directly.
   std::string input;
+  /// The input's declaration (dimension, physical range, e.g. "throttle [-]
+  /// in [0, 1]"), which the model declares as a command it reads
+  /// (CommandSpec, input_if_unmixed): filled in by the PluginRegistry from the
+  /// model's manifest; a model constructed directly reads a voltage of any value.
+  Dimension input_dimension = Dimension::kVoltage;
+  double input_min = -std::numeric_limits<double>::infinity();
+  double input_max = std::numeric_limits<double>::infinity();
+  std::string input_declared = "voltage [V], any value";
   std::map<std::string, double> params;  ///< SI values by parameter name
   std::string where;          ///< "file:line: <element>" of the declaration, if any
 
@@ -181,5 +193,33 @@ class PropulsionModel : public Block {
   std::vector<PropulsionParamSpec> specs_;
   std::string input_;
 };
+
+class ComponentKind;
+
+/// A propulsion model as a description sees it: what its plugin's manifest
+/// declares (PluginRegistry fills it in).
+struct PropulsionModelDeclaration {
+  std::string name, description;
+  std::string library;  ///< "path (plugin name version)", for messages
+  /// The parameters (their strings point into the plugin, which stays loaded
+  /// while the kind made from this declaration lives).
+  std::vector<PropulsionParamSpec> params;
+  std::string input_name = "voltage";
+  Dimension input_dimension = Dimension::kVoltage;
+  double input_min = -std::numeric_limits<double>::infinity();
+  double input_max = std::numeric_limits<double>::infinity();
+  std::string input_description;
+  /// e.g. "throttle [-] in [0, 1]", "voltage [V], any value", "voltage [V] >= 0".
+  std::string DescribeInput() const;
+};
+
+/// The component kind of `<colibri:propulsion model="<declaration.name>">`
+/// (the element's syntax: docs/aircraft-format.md): reads the element against
+/// the model's parameters, and builds the block with `create` after the rotor
+/// it drives, taking that rotor's inertia, load-torque state and nominal speed
+/// from its RotorFacts.
+std::shared_ptr<const ComponentKind> MakePropulsionKind(
+    PropulsionModelDeclaration declaration,
+    std::function<BlockPtr(const PropulsionConfig&)> create);
 
 }  // namespace colibri

@@ -28,7 +28,7 @@
 
 #include <Eigen/Dense>
 
-#include "colibri/blocks/disk_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
 #include "colibri/colibri.hpp"
 #include "colibri/testing/block_harness.hpp"
 #include "colibri/core/environment.hpp"

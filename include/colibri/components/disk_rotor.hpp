@@ -60,64 +60,38 @@
 
 #include <string>
 
-#include "colibri/blocks/inflow.hpp"
-#include "colibri/blocks/rotor_block.hpp"
-#include "colibri/blocks/rotor_common.hpp"
+#include "colibri/components/inflow.hpp"
+#include "colibri/components/rotor.hpp"
+#include "colibri/components/rotor_common.hpp"
 #include "colibri/core/block.hpp"
 
 namespace colibri {
 
-enum class FlapModel { kRigid, kHinged };
-
-struct DiskRotorConfig {
-  std::string name;
-  std::string body = "body";  ///< name of the rigid body block
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< hub from CG, body FRD [m]
-  Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  ///< R_BL
-  RotationSense sense = RotationSense::kCcw;
-  SpeedSource speed;
-  double omega_min = 0.0;  ///< rad/s; below it the model refuses (default 5 % nominal)
-
-  int num_blades = 2;
-  double radius = 0.0;       ///< m
+/// A solid-disk rotor: the shared RotorConfig and its blade-element
+/// aerodynamics and flapping.
+struct DiskRotorConfig : RotorConfig {
   double chord = 0.0;        ///< m, constant
   double twist = 0.0;        ///< rad, linear root-to-tip: θ_tw r/R
-  double root_cutout = 0.0;  ///< fraction of R
   double lift_slope = 5.73;  ///< 1/rad
   double drag0 = 0.01;       ///< c_d at zero lift
   double drag2 = 0.0;        ///< c_d growth: c_d = d₀ + d₂ sin²α
-  double rotor_inertia = 0.0;  ///< kg m², polar, of everything spinning with Ω
-  /// Speed mode `state`: a parameter holding the angular momentum per unit
-  /// rotor speed of the drive's own spinning parts, s J r (a propulsion
-  /// model's `<name>.drive_momentum`); the rotor adds it to `rotor_inertia` in
-  /// h and in the drive reaction (RotorBlock::SpinMomentum).
-  std::string drive_momentum_param;
-
-  double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  ///< rad, fixed pitch values
-  /// Effector names when pitch is mixed (empty: the fixed value, a parameter).
-  std::string theta0_effector, theta1c_effector, theta1s_effector;
 
   FlapModel flap = FlapModel::kRigid;
   double flap_inertia = 0.0;    ///< kg m², per blade about the hinge (hinged)
   double flap_stiffness = 0.0;  ///< N m/rad, root spring (hinged)
   double precone = 0.0;         ///< rad
-  /// A hinged rotor's flap equation reads the body's angular accelerations
-  /// (d/dt of p, q, r). On a clamped body (test stand) those states are
-  /// algebraic and fixed, with no derivative: set false there (ω̇ = 0).
-  bool body_accelerations = true;
-
-  InflowConfig inflow;  ///< uniform (default) or Pitt–Peters; coaxial partner
 
   int radial_points = 8;
   int azimuth_points = 24;
   bool small_angle = false;
 };
 
-class DiskRotor final : public RotorBlock {
+class DiskRotor final : public Rotor {
  public:
   explicit DiskRotor(DiskRotorConfig config);
   std::string type_name() const override { return "DiskRotor"; }
   const DiskRotorConfig& config() const { return config_; }
+  const RotorConfig& rotor_config() const override { return config_; }
   double solidity() const { return sigma_; }
 
   /// Local state indices.
@@ -156,4 +130,4 @@ class DiskRotor final : public RotorBlock {
 
 }  // namespace colibri
 
-#include "colibri/blocks/disk_rotor_impl.hpp"
+#include "colibri/components/disk_rotor_impl.hpp"

@@ -1,4 +1,4 @@
-#include "colibri/blocks/rigid_body.hpp"
+#include "colibri/components/rigid_body.hpp"
 
 #include <Eigen/Eigenvalues>
 

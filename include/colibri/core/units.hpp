@@ -27,10 +27,13 @@ enum class Dimension {
   kBackEmf,          ///< V*s/rad (= N*m/A), V/krpm
   kViscousFriction,  ///< N*m*s/rad
   kFirstMoment,      ///< kg*m, g*cm, slug*ft, lb*ft (a mass moment, e.g. a blade's S_beta)
+  kSquaredAngularVelocity,  ///< rad^2/s^2 (an omega_squared effector)
+  kPower,            ///< W, kW
+  kCharge,           ///< C, A*h, mA*h (a battery's capacity)
 };
 /// The last Dimension: every value from kNone to it is a dimension (loops over
 /// all of them use it; a new dimension goes at the end and moves it).
-inline constexpr Dimension kLastDimension = Dimension::kFirstMoment;
+inline constexpr Dimension kLastDimension = Dimension::kCharge;
 
 /// The SI unit of a dimension, as written in messages ("m", "rad/s", ...).
 std::string SiUnit(Dimension d);

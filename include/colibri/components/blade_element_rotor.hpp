@@ -156,10 +156,10 @@
 #include <vector>
 
 #include "colibri/aero/airfoil.hpp"
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/inflow.hpp"
-#include "colibri/blocks/rotor_block.hpp"
-#include "colibri/blocks/rotor_common.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/inflow.hpp"
+#include "colibri/components/rotor.hpp"
+#include "colibri/components/rotor_common.hpp"
 #include "colibri/core/block.hpp"
 
 namespace colibri {
@@ -173,22 +173,15 @@ struct BladeSection {
   double r = 0.0, chord = 0.0, twist = 0.0, thickness = 0.12;
 };
 
-struct BladeElementRotorConfig {
-  std::string name;
-  std::string body = "body";
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();         ///< hub from CG, body FRD [m]
-  Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  ///< R_BL
-  RotationSense sense = RotationSense::kCcw;
-  SpeedSource speed;
-  double omega_min = 0.0;  ///< rad/s; default 5 % of nominal
+/// An individual-blade rotor: the shared RotorConfig (whose rotor_inertia 0
+/// means the blades' own polar inertia) and its blades.
+struct BladeElementRotorConfig : RotorConfig {
   double initial_azimuth = 0.0;  ///< ψ0 [rad]: the clock's initial value
 
-  int num_blades = 2;
-  double radius = 0.0;        ///< m
-  double root_cutout = 0.0;   ///< fraction of R, >= hinge_offset
   /// Linear blade (used when `sections` is empty): chord at the root cutout
   /// and at the tip (tip_chord <= 0: constant), twist θ_tw r (as DiskRotor),
-  /// thickness at root and tip (tip_thickness <= 0: constant).
+  /// thickness at root and tip (tip_thickness <= 0: constant). root_cutout
+  /// (RotorConfig) must be >= hinge_offset.
   double chord = 0.0, tip_chord = 0.0;
   double twist = 0.0;
   double thickness = 0.12, tip_thickness = 0.0;
@@ -205,7 +198,6 @@ struct BladeElementRotorConfig {
   TipLossModel tip_loss = TipLossModel::kNone;
   double tip_loss_factor = 0.97;  ///< B (kFactor)
   double induced_power_factor = 1.0;  ///< κ
-  InflowConfig inflow;  ///< uniform (default) or Pitt–Peters; coaxial partner (inflow.hpp)
 
   FlapModel flap = FlapModel::kHinged;
   double hinge_offset = 0.0;     ///< e, fraction of R, in [0, 0.5)
@@ -218,24 +210,16 @@ struct BladeElementRotorConfig {
   double blade_mass = 0.0;
   double flap_inertia = 0.0;  ///< I_β about the hinge, kg m²
   double flap_moment = 0.0;   ///< S_β about the hinge, kg m
-  /// kg m², polar, everything spinning (blades included, at the precone
-  /// angle); 0: the blades' own polar inertia (nothing else spins).
-  double rotor_inertia = 0.0;
-  std::string drive_momentum_param;  ///< as DiskRotorConfig
-  /// Read d/dt of the body rates (false on a clamped body: ω̇ = 0).
-  bool body_accelerations = true;
-
-  double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;
-  std::string theta0_effector, theta1c_effector, theta1s_effector;
 
   int radial_points = 12;  ///< Gauss stations per blade, 1 … 64
 };
 
-class BladeElementRotor final : public RotorBlock {
+class BladeElementRotor final : public Rotor {
  public:
   explicit BladeElementRotor(BladeElementRotorConfig config);
   std::string type_name() const override { return "BladeElementRotor"; }
   const BladeElementRotorConfig& config() const { return config_; }
+  const RotorConfig& rotor_config() const override { return config_; }
   /// Thrust-weighted solidity σ = Nb c_e/(πR), c_e = 3∫₀¹ c r² dr (chord law
   /// extended linearly inboard of the cutout, or of the first section),
   /// Johnson, Helicopter Theory, §2.6.
@@ -312,4 +296,4 @@ class BladeElementRotor final : public RotorBlock {
 
 }  // namespace colibri
 
-#include "colibri/blocks/blade_element_rotor_impl.hpp"
+#include "colibri/components/blade_element_rotor_impl.hpp"

@@ -1,4 +1,4 @@
-#include "colibri/propulsion/propulsion_model.hpp"
+#include "colibri/components/propulsion_model.hpp"
 
 #include <cmath>
 #include <sstream>

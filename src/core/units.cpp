@@ -1,4 +1,4 @@
-#include "colibri/description/units.hpp"
+#include "colibri/core/units.hpp"
 
 #include <cmath>
 #include <utility>
@@ -48,6 +48,9 @@ const std::vector<Unit>& Table(Dimension d) {
   static const std::vector<Unit> visc = {{"N*m*s/rad", 1.0}};
   static const std::vector<Unit> moment1 = {
       {"kg*m", 1.0}, {"g*cm", 1e-5}, {"slug*ft", kSlug * kFt}, {"lb*ft", kLb * kFt}};
+  static const std::vector<Unit> omega2 = {{"rad^2/s^2", 1.0}};
+  static const std::vector<Unit> power = {{"W", 1.0}, {"kW", 1e3}};
+  static const std::vector<Unit> charge = {{"C", 1.0}, {"A*h", 3600.0}, {"mA*h", 3.6}};
   switch (d) {
     case Dimension::kNone: return none;
     case Dimension::kLength: return length;
@@ -69,6 +72,9 @@ const std::vector<Unit>& Table(Dimension d) {
     case Dimension::kBackEmf: return emf;
     case Dimension::kViscousFriction: return visc;
     case Dimension::kFirstMoment: return moment1;
+    case Dimension::kSquaredAngularVelocity: return omega2;
+    case Dimension::kPower: return power;
+    case Dimension::kCharge: return charge;
   }
   return none;
 }

@@ -1,10 +1,10 @@
-#include "colibri/blocks/inflow.hpp"
+#include "colibri/components/inflow.hpp"
 
 #include <cmath>
 
 #include <Eigen/Core>
 
-#include "colibri/blocks/rotor_common.hpp"
+#include "colibri/components/rotor_common.hpp"
 #include "colibri/core/errors.hpp"
 
 namespace colibri {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// `RotorBlock`: what every rotor model shares (DiskRotor, BladeElementRotor).
+/// `Rotor`: what every rotor model shares (DiskRotor, BladeElementRotor).
 ///
 /// The configuration fields both models spell alike — pose and sense, the
 /// speed source (SPEC §3), fixed or mixed swashplate pitch, the body read,
@@ -18,21 +18,106 @@
 #include <cmath>
 #include <string>
 
-#include "colibri/blocks/inflow.hpp"
-#include "colibri/blocks/rotor_common.hpp"
+#include <Eigen/Core>
+
+#include "colibri/components/inflow.hpp"
+#include "colibri/components/rotor_common.hpp"
 #include "colibri/core/block.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/core/rotation.hpp"
 
 namespace colibri {
 
-class RotorBlock : public Block {
+enum class FlapModel { kRigid, kHinged };
+
+/// The description every rotor model shares, whatever its aerodynamics: pose
+/// and sense, the speed source (SPEC §3), fixed or mixed swashplate pitch, the
+/// body it reads and loads, the spinning inertia, the drive's angular
+/// momentum (speed mode `state`), the inflow model and the coaxial partner.
+/// Each model's configuration derives from it and adds its own fields
+/// (DiskRotorConfig, BladeElementRotorConfig); the description reads these
+/// shared fields once for every model (description/rotor_element.hpp).
+struct RotorConfig {
+  std::string name;
+  std::string body = "body";  ///< name of the rigid body block
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();         ///< hub from CG, body FRD [m]
+  Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  ///< R_BL
+  RotationSense sense = RotationSense::kCcw;
+  SpeedSource speed;
+  double omega_min = 0.0;  ///< rad/s; below it the model refuses (default 5 % of nominal)
+
+  int num_blades = 2;
+  double radius = 0.0;       ///< m
+  double root_cutout = 0.0;  ///< fraction of R
+  /// kg m², polar, of everything spinning with Ω (the models say whether 0
+  /// means "none" or "the blades' own").
+  double rotor_inertia = 0.0;
+  /// Speed mode `state`: a parameter holding the angular momentum per unit
+  /// rotor speed of the drive's own spinning parts, s J r (a propulsion
+  /// model's `<name>.drive_momentum`); the rotor adds it to `rotor_inertia` in
+  /// h and in the drive reaction (Rotor::SpinMomentum).
+  std::string drive_momentum_param;
+
+  double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  ///< rad, fixed pitch values
+  /// Effector names when pitch is mixed (empty: the fixed value, a parameter).
+  std::string theta0_effector, theta1c_effector, theta1s_effector;
+
+  /// A flapping rotor reads the body's angular accelerations (d/dt of p, q,
+  /// r). On a clamped body (test stand) those states are algebraic and fixed,
+  /// with no derivative: set false there (ω̇ = 0).
+  bool body_accelerations = true;
+
+  InflowConfig inflow;  ///< uniform (default) or Pitt–Peters; coaxial partner (inflow.hpp)
+};
+
+/// The interface of every rotor model (DiskRotor, BladeElementRotor, a
+/// plugin's): a block that reads a body's motion, a speed source and pitch,
+/// and owns the hub loads `<rotor>.Fx Fy Fz Mx My Mz` (body axes, about the
+/// CG; the body's load sources), its thrust and aerodynamic torque
+/// `<rotor>.thrust`, `<rotor>.torque`, the outputs of DeclareRotorOutputs, and
+/// declares its RotorFacts (Block::facts) — which is all that solvers, result
+/// writers, drives and coaxial partners use of it.
+class Rotor : public Block {
  public:
   /// δ of the coaxial interference (0 when not in a pair).
   double coaxial_coefficient() const { return delta_; }
+  /// The shared description (pose, speed source, pitch, coaxial partner).
+  virtual const RotorConfig& rotor_config() const = 0;
+  const SpeedSource& speed_source() const { return rotor_config().speed; }
+  const CoaxialConfig& coaxial() const { return rotor_config().inflow.coaxial; }
 
  protected:
   using Block::Block;
+
+  /// Declares the rotor's facts (BlockFacts::rotor, loads_body): call at the
+  /// end of a model's constructor, when the load states exist. `load_torque`:
+  /// the state a drive reads (empty: the torque state); `rotor_inertia`: the
+  /// polar inertia a drive's speed equation carries; `carried_mass`: mass the
+  /// rotor owns that is not in the URDF links (blades).
+  void DeclareRotorFacts(const RotorConfig& c, double solidity, double rotor_inertia,
+                         const std::string& load_torque = "", double carried_mass = 0.0) {
+    RotorFacts f;
+    f.radius = c.radius;
+    f.num_blades = c.num_blades;
+    f.solidity = solidity;
+    f.body = c.body;
+    f.thrust_state = name() + ".thrust";
+    f.torque_state = name() + ".torque";
+    f.load_torque_state = load_torque.empty() ? f.torque_state : load_torque;
+    f.speed_mode = c.speed.mode == SpeedMode::kConstant  ? "constant"
+                   : c.speed.mode == SpeedMode::kControl ? "control"
+                                                         : "state";
+    f.speed_signal = c.speed.signal;
+    f.omega_nominal = c.speed.omega;
+    f.rotor_inertia = rotor_inertia;
+    f.coaxial_partner = c.inflow.coaxial.partner;
+    f.coaxial_upper = c.inflow.coaxial.upper;
+    BlockFacts& facts = mutable_facts();
+    facts.rotor = f;
+    facts.loads_body = c.body;
+    facts.carried_mass = carried_mass;
+    if (carried_mass > 0.0) facts.carried_mass_note = "blades";
+  }
 
   /// The hub's motion and the rotor's inputs at one evaluation.
   template <typename T>
@@ -115,13 +200,31 @@ class RotorBlock : public Block {
       ref_body_dot_ = num_refs();
       for (const char* s : {"p", "q", "r"}) DeclareRef(c.body + "." + s, RefKind::kDerivative);
     }
-    if (c.speed.mode != SpeedMode::kConstant) {
+    const std::string reader = "rotor '" + n + "'";
+    if (c.speed.mode == SpeedMode::kControl) {
+      CommandSpec cmd;
+      cmd.signal = c.speed.signal;
+      cmd.dimension = c.speed.squared ? Dimension::kSquaredAngularVelocity
+                                      : Dimension::kAngularVelocity;
+      cmd.reader = reader;
+      cmd.declared = c.speed.squared ? "commanded rotor speed squared [rad^2/s^2]"
+                                     : "commanded rotor speed [rad/s]";
+      cmd.hint = "or use <colibri:speed mode=\"constant\">";
+      ref_omega_ = DeclareCommand(cmd);
+    } else if (c.speed.mode == SpeedMode::kState) {
       ref_omega_ = DeclareRef(c.speed.signal);
-      if (c.speed.mode == SpeedMode::kState)
-        ref_omega_dot_ = DeclareRef(c.speed.signal, RefKind::kDerivative);
+      ref_omega_dot_ = DeclareRef(c.speed.signal, RefKind::kDerivative);
     }
     for (int k = 0; k < 3; ++k)
-      if (!eff[k]->empty()) ref_theta_[k] = DeclareRef(*eff[k]);
+      if (!eff[k]->empty()) {
+        CommandSpec cmd;
+        cmd.signal = *eff[k];
+        cmd.dimension = Dimension::kAngle;
+        cmd.reader = reader;
+        cmd.declared = std::string(pname[k]) + " blade pitch [rad]";
+        cmd.hint = "or give the rotor a fixed pitch";
+        ref_theta_[k] = DeclareCommand(cmd);
+      }
     if (!c.drive_momentum_param.empty()) ref_drive_momentum_ = DeclareRef(c.drive_momentum_param);
     if (c.inflow.is_coaxial()) {
       delta_ = inflow::CoaxialCoefficient(c.inflow.coaxial);

@@ -1,5 +1,5 @@
-#include "colibri/blocks/mixer.hpp"
-#include "colibri/blocks/sas.hpp"
+#include "colibri/components/mixer.hpp"
+#include "colibri/components/sas.hpp"
 
 #include "colibri/core/errors.hpp"
 

@@ -66,8 +66,8 @@
 #include <Eigen/Dense>
 
 #include "colibri/aero/airfoil.hpp"
-#include "colibri/blocks/blade_element_rotor.hpp"
-#include "colibri/blocks/disk_rotor.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
 #include "colibri/core/environment.hpp"
 #include "colibri/testing/block_harness.hpp"
 

@@ -26,9 +26,9 @@
 #include <Eigen/Dense>
 
 #include "colibri/aero/airfoil.hpp"
-#include "colibri/blocks/blade_element_rotor.hpp"
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/rigid_body.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/rigid_body.hpp"
 #include "colibri/core/aircraft.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/description/aircraft_description.hpp"

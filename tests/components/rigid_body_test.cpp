@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "colibri/blocks/rigid_body.hpp"
+#include "colibri/components/rigid_body.hpp"
 #include "colibri/testing/block_harness.hpp"
 #include "support/matchers.hpp"
 

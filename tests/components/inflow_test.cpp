@@ -1,4 +1,4 @@
-// Verification of the inflow models of include/colibri/blocks/inflow.hpp and of
+// Verification of the inflow models of include/colibri/components/inflow.hpp and of
 // their use in DiskRotor and BladeElementRotor: Pitt–Peters hover time
 // constants (SPEC §11), steady Pitt–Peters against momentum theory and
 // Coleman's gradient, sideslip and the cw mirror rule, exact Jacobians, the
@@ -19,9 +19,9 @@
 
 #include <Eigen/Dense>
 
-#include "colibri/blocks/blade_element_rotor.hpp"
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/inflow.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/inflow.hpp"
 #include "colibri/colibri.hpp"
 #include "colibri/testing/block_harness.hpp"
 #include "support/matchers.hpp"

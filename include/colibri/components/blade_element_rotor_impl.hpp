@@ -23,7 +23,7 @@ BladeElementRotor::Loads<T> BladeElementRotor::CalcLoads(const EvalContext& ctx,
   const BladeElementRotorConfig& c = config_;
   Loads<T> out;
 
-  // Speed, pitch and hub motion relative to the air, in H (RotorBlock).
+  // Speed, pitch and hub motion relative to the air, in H (Rotor).
   const Motion<T> hub = HubMotion(ctx, in);
   const T omega = hub.omega, omega_dot = hub.omega_dot, rho = hub.rho;
   const T* th = hub.theta;

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "colibri/blocks/mixer.hpp"
-#include "colibri/blocks/sas.hpp"
+#include "colibri/components/mixer.hpp"
+#include "colibri/components/sas.hpp"
 #include "colibri/testing/block_harness.hpp"
 #include "support/matchers.hpp"
 

@@ -23,9 +23,9 @@
 
 #include <Eigen/Dense>
 
-#include "colibri/blocks/disk_rotor.hpp"
-#include "colibri/blocks/rigid_body.hpp"
-#include "colibri/blocks/rotor_common.hpp"
+#include "colibri/components/disk_rotor.hpp"
+#include "colibri/components/rigid_body.hpp"
+#include "colibri/components/rotor_common.hpp"
 #include "colibri/core/aircraft.hpp"
 #include "colibri/core/rotation.hpp"
 #include "colibri/solvers/trim.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Rotor conventions shared by every rotor model (documented once, pinned by
-/// tests in tests/blocks/rotor_conventions_test.cpp).
+/// tests in tests/components/rotor_conventions_test.cpp).
 ///
 /// **Frames.** A rotor hangs from a link frame L whose orientation in the body
 /// is R_BL. The shaft (thrust) axis is −z_L, so a rotor mounted with zero
@@ -34,7 +34,7 @@
 /// parts (rotor and drive); the airframe feels −ω × h and the drive reaction
 /// −(Q_A + I_spin Ω̇) ẑ_H (the stator, gear-housing and bearing reactions
 /// summed), so that airframe plus rotors conserve angular momentum in every
-/// speed mode. I_spin = I_r + s J r (RotorBlock::SpinMomentum): a motor of
+/// speed mode. I_spin = I_r + s J r (Rotor::SpinMomentum): a motor of
 /// inertia J geared r : 1 spins at r Ω in the sense s = ±1 relative to the
 /// rotor, so its angular momentum is J s r Ω — not J r² Ω; J r² is the
 /// reflected inertia of the speed equation (I_r + J r²) Ω̇ = r Q_m − Q_A, which
