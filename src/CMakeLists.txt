@@ -6,6 +6,13 @@ add_library(colibri
   core/aircraft.cpp
   core/names.cpp
   components/rigid_body.cpp
+  components/rigid_body_element.cpp
+  components/rotor_element.cpp
+  components/disk_rotor_element.cpp
+  components/blade_element_rotor_element.cpp
+  components/mixer_element.cpp
+  components/sas_element.cpp
+  components/propulsion_element.cpp
   components/disk_rotor.cpp
   components/inflow.cpp
   components/mixer.cpp

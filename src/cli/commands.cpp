@@ -80,8 +80,9 @@ colibri::TrimResult DoTrim(const colibri::Aircraft& ac, const colibri::AircraftD
     std::printf("  (individual-blade rotors: loads averaged over each rotor's revolution)\n");
   std::printf("  %-10s %12s %10s %12s %12s %12s %10s\n", "rotor", "omega[rad/s]", "rpm",
               "thrust[N]", "torque[N m]", "power[W]", "CT/sigma");
-  for (const auto& r : d.rotors) {
-    const std::string& n = r.config.name;
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    if (!ac.block(b).facts().rotor) continue;
+    const std::string& n = ac.block(b).name();
     std::printf("  %-10s %12.4f %10.1f %12.5f %12.6f %12.3f %10.5f\n", n.c_str(),
                 y[ac.OutputIndex(n + ".omega")], y[ac.OutputIndex(n + ".rpm")],
                 t.op.x[ac.StateIndex(n + ".thrust")], t.op.x[ac.StateIndex(n + ".torque")],
@@ -155,22 +156,25 @@ int RunPlugins(const std::string& file) {
 int Info(Args& a, const colibri::AircraftDescription& d, const colibri::Aircraft& ac) {
   std::printf("aircraft '%s' from %s (frame %s, base link %s)\n", d.name.c_str(), d.file.c_str(),
               d.frame.c_str(), d.base_link.c_str());
-  double blades = 0.0;  // individual-blade rotors own their blades' mass
-  for (const auto& r : d.rotors)
-    if (r.model == "blades") blades += r.config.num_blades * r.blades.blade_mass;
-  std::printf("mass %.6g kg, CG in the base frame (%.6g, %.6g, %.6g) m\n", d.body.mass + blades,
+  // The mass each block carries (BlockFacts): the rigid body's is the URDF
+  // links'; individual-blade rotors own their blades'.
+  double links = 0.0, blades = 0.0;
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    const colibri::BlockFacts& f = ac.block(b).facts();
+    (f.airframe ? links : blades) += f.carried_mass;
+  }
+  std::printf("mass %.6g kg, CG in the base frame (%.6g, %.6g, %.6g) m\n", links + blades,
               d.cg[0], d.cg[1], d.cg[2]);
   if (blades > 0.0)
     std::printf("  of which %.6g kg in the URDF links (rigid body, its CG above) and %.6g kg of "
                 "blades owned by the individual-blade rotors\n",
-                d.body.mass, blades);
+                links, blades);
   std::printf("%s", DescribeEnvironment(ac.environment()).c_str());
   std::printf("%s", ac.Describe().c_str());
-  if (d.has_mixer) {
-    std::printf("effectors:");
-    for (const auto& e : d.mixer.effectors) std::printf(" %s [%s]", e.name.c_str(), e.unit.c_str());
-    std::printf("\n");
-  }
+  std::string effectors;
+  for (int i = 0; i < ac.num_states(); ++i)
+    if (ac.state(i).effector) effectors += " " + ac.state(i).name + " [" + ac.state(i).unit + "]";
+  if (!effectors.empty()) std::printf("effectors:%s\n", effectors.c_str());
   colibri::TrimSpec spec = a.trim;
   if (!a.condition_given) spec.condition = d.flight_condition;
   ResolveTargets(a, ac);

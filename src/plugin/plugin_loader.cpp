@@ -418,3 +418,32 @@ std::string DescribePlugins(const PluginRegistry& reg) {
 }
 
 }  // namespace colibri
+
+namespace colibri {
+
+std::shared_ptr<const ComponentKind> PluginRegistry::FindKind(const std::string& element,
+                                                              const std::string& model) const {
+  if (element != "colibri:propulsion") return nullptr;
+  if (model.empty())
+    throw ConfigError("missing required attribute 'model' (accepted: a propulsion model a plugin "
+                      "provides; `colibri plugins` lists them)");
+  const PluginModelInfo info = Find(model);
+  PropulsionModelDeclaration d;
+  d.name = info.name;
+  d.description = info.description;
+  d.library = info.library + " (" + info.library_name + " " + info.version + ")";
+  d.params = info.params;
+  d.input_name = info.input.name;
+  d.input_dimension = info.input.dimension;
+  d.input_min = info.input.min;
+  d.input_max = info.input.max;
+  d.input_description = info.input.description;
+  return MakePropulsionKind(d, [this, model](const PropulsionConfig& c) { return Create(model, c); });
+}
+
+std::vector<std::string> PluginRegistry::Elements() const {
+  if (entries_.empty()) return {};
+  return {"colibri:propulsion"};
+}
+
+}  // namespace colibri

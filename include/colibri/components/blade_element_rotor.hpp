@@ -297,3 +297,23 @@ class BladeElementRotor final : public Rotor {
 }  // namespace colibri
 
 #include "colibri/components/blade_element_rotor_impl.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:rotor model="blades">`
+/// (src/components/blade_element_rotor_element.cpp): the shared rotor element
+/// (rotor.hpp) plus
+///   attributes  flap="rigid|hinged" (default rigid), small_angle, airfoil="linear|generic|<CSV path>",
+///               tip_loss="none|prandtl|factor"
+///   parameters  chord [m] (or sections), tip_chord, twist, thickness, tip_thickness,
+///               lift_slope, drag0 drag1 drag2, hinge_offset, flap_inertia, flap_moment,
+///               flap_stiffness, flap_damping, precone, blade_mass, tip_loss_factor,
+///               induced_power_factor, azimuth0, radial_points (default 12)
+///   children    <colibri:section r chord [unit] [twist] [twist_unit] [thickness]/> (>= 2)
+struct BladeElementRotorElement final : RotorElement {
+  BladeElementRotorConfig config;
+  RotorConfig& shared() override { return config; }
+  void Build(BuildContext& ctx) const override;
+};
+
+}  // namespace colibri

@@ -131,3 +131,20 @@ class DiskRotor final : public Rotor {
 }  // namespace colibri
 
 #include "colibri/components/disk_rotor_impl.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:rotor model="disk">` (the default model;
+/// src/components/disk_rotor_element.cpp): the shared rotor element
+/// (rotor.hpp) plus
+///   attributes  flap="rigid|hinged" (default rigid), small_angle="true|false"
+///   parameters  chord [m] (required), twist [rad], lift_slope [1/rad], drag0, drag2,
+///               flap_inertia [kg m^2] (hinged: > 0), flap_stiffness [N m/rad],
+///               precone [rad], azimuth_points (default 24), radial_points (default 8)
+struct DiskRotorElement final : RotorElement {
+  DiskRotorConfig config;
+  RotorConfig& shared() override { return config; }
+  void Build(BuildContext& ctx) const override;
+};
+
+}  // namespace colibri

@@ -70,3 +70,37 @@ void Mixer::Residual(const EvalContext& ctx, const LocalView<T>& in, T* r) const
 }
 
 }  // namespace colibri
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:mixer>` (src/components/mixer_element.cpp):
+///
+///     <colibri:mixer [name="mixer"] inputs="lat lon col ped">
+///       <colibri:effector name="rotor1.omega" [unit] bias="..." [min] [max] gains="..."/>  one per row
+///     </colibri:mixer>
+///
+/// Its pilot inputs are aircraft inputs (declared first); it is built after
+/// the blocks it commands, whose declared commands (CommandSpec) give each
+/// effector's dimension — the unit of its gains, bias and limits — and range,
+/// and after a controller that routes its inputs (BuildContext::Routed).
+struct MixerElement final : Component {
+  struct Row {
+    std::string name, unit;
+    double bias = 0.0;
+    bool has_min = false, has_max = false;
+    double min = 0.0, max = 0.0;  // as written, in `unit`
+    std::vector<double> gains;    // as written, in `unit`
+    SourceLocation where;
+  };
+  std::string name = "mixer";
+  std::vector<std::string> inputs;
+  std::vector<Row> rows;
+  int build_stage() const override { return build_order::kMixer; }
+  int block_rank() const override { return block_rank::kMixer; }
+  void Declare(BuildContext& ctx) const override;
+  void Build(BuildContext& ctx) const override;
+};
+
+}  // namespace colibri

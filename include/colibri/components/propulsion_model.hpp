@@ -223,3 +223,22 @@ std::shared_ptr<const ComponentKind> MakePropulsionKind(
     std::function<BlockPtr(const PropulsionConfig&)> create);
 
 }  // namespace colibri
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:propulsion name rotor model [input]>` with the model's
+/// `<colibri:param>`s (src/components/propulsion_element.cpp). Built after
+/// the rotor it drives: the rotor's RotorFacts give the inertia, the load
+/// torque state and the nominal speed.
+struct PropulsionElement final : Component {
+  PropulsionModelDeclaration model;
+  PropulsionConfig config;  ///< rotor_inertia, load_torque, omega_nominal set at the build
+  std::function<BlockPtr(const PropulsionConfig&)> create;
+  int build_stage() const override { return build_order::kDrive; }
+  int block_rank() const override { return block_rank::kDrive; }
+  void Build(BuildContext& ctx) const override;
+};
+
+}  // namespace colibri

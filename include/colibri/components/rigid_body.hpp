@@ -77,3 +77,29 @@ class RigidBody final : public Block {
 }  // namespace colibri
 
 #include "colibri/components/rigid_body_impl.hpp"
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// The parsed `<colibri:aircraft>` element (the airframe kind,
+/// src/components/rigid_body_element.cpp): the body's lumped mass and
+/// inertia from the URDF links, its drag from `<colibri:fuselage>`, the test
+/// stand clamp; it also sets the description's environment and default flight
+/// condition. Its load sources are the blocks that declare loads on it
+/// (BlockFacts::loads_body), so it is built after them.
+///
+///     <colibri:aircraft frame="FRD|FLU" [base_link="..."]>
+///       <colibri:environment> params gravity altitude delta_isa density wind_north wind_east wind_down
+///       <colibri:fuselage> params drag_area_x drag_area_y drag_area_z [m^2]
+///       <colibri:test_stand/>  (the body's states are fixed: a rotor stand)
+///       <colibri:flight_condition> params airspeed climb_rate sideslip turn_rate heading altitude
+///     </colibri:aircraft>
+struct RigidBodyElement final : Component {
+  RigidBodyConfig config;
+  int build_stage() const override { return build_order::kBody; }
+  int block_rank() const override { return block_rank::kBody; }
+  void Build(BuildContext& ctx) const override;
+};
+
+}  // namespace colibri

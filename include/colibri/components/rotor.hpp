@@ -380,3 +380,57 @@ class Rotor : public Block {
 };
 
 }  // namespace colibri
+
+#include <memory>
+#include <vector>
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:rotor>` of any model (src/components/rotor_element.cpp
+/// reads what every model shares; each model's element file the rest):
+///
+///     <colibri:rotor name link sense="ccw|cw" model="disk|blades|..." [inflow] [file]>
+///       <colibri:param .../>                 radius, blades, root_cutout, rotor_inertia,
+///                                            theta0 theta1c theta1s, omega_min, the model's own
+///       <colibri:speed mode="constant|control|state" [effector] [squared] [propulsion]>
+///         <colibri:param name="omega" .../> [time_constant]
+///       <colibri:controls [theta0] [theta1c] [theta1s]/>   effectors of mixed pitch
+///     </colibri:rotor>
+///     <colibri:coaxial upper lower [spacing] [upper_coefficient] [lower_coefficient]/>
+///
+/// A new rotor model is a RotorElement of its own (its config deriving from
+/// RotorConfig) registered with RegisterRotorModel in its own file.
+struct RotorElement : Component {
+  std::string model;  ///< the `model` attribute ("disk", "blades", ...)
+  std::string link;   ///< the URDF link the hub hangs from
+  /// The shared part of the model's configuration.
+  virtual RotorConfig& shared() = 0;
+  const RotorConfig& shared() const { return const_cast<RotorElement*>(this)->shared(); }
+  int build_stage() const override { return build_order::kRotor; }
+  int block_rank() const override { return block_rank::kRotor; }
+  /// The speed source names a drive: checks that the description declares it.
+  void Resolve(const std::vector<Component*>& all) override;
+};
+
+/// The attributes, parameters and children every rotor model reads, for a
+/// model's ElementSpec: `model` its name, `radial_points` its default.
+ElementSpec RotorElementSpec(const std::string& model, const std::string& doc, double radial_points);
+
+/// Reads the shared part of a rotor element into `c` (and `out->link`):
+/// name, pose from the link (relative to the CG, FRD), sense, speed source,
+/// pitch, inflow model, radius, blades, root cutout, rotor_inertia, omega_min,
+/// radial_points; the test stand's body_accelerations.
+void ReadRotorElement(const ElementReader& e, DescriptionContext& ctx, RotorConfig& c,
+                      RotorElement* out);
+
+/// Registers a rotor model: `<colibri:rotor model="<spec.model>">` (call from
+/// a static object in the model's own file).
+struct RegisterRotorModel {
+  RegisterRotorModel(ElementSpec spec,
+                     std::function<std::unique_ptr<RotorElement>(const ElementReader&,
+                                                                 DescriptionContext&)> parse);
+};
+
+}  // namespace colibri

@@ -64,3 +64,27 @@ void Sas::Residual(const EvalContext&, const LocalView<T>& in, T* r) const {
 }
 
 }  // namespace colibri
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:sas>` (src/components/sas_element.cpp):
+///
+///     <colibri:sas [name="sas"] feedback="body.p body.q body.r" [engaged="true"]>
+///       <colibri:gains input="lat" values="..."/>   one per pilot input fed back to
+///     </colibri:sas>
+///
+/// It sits between the pilot inputs and their readers: built after the pilot
+/// inputs are declared and before the mixer, it routes each input `in` to its
+/// own signal `<sas>.in`.
+struct SasElement final : Component {
+  SasConfig config;  ///< inputs and gains' rows filled at the build
+  std::vector<std::pair<std::string, std::vector<double>>> gains;  ///< input -> row
+  std::vector<SourceLocation> gains_where;
+  int build_stage() const override { return build_order::kController; }
+  int block_rank() const override { return block_rank::kController; }
+  void Build(BuildContext& ctx) const override;
+};
+
+}  // namespace colibri

@@ -2,49 +2,28 @@
 /// @file
 /// The aircraft description: a URDF file (links, fixed joints, inertials —
 /// parsed by urdfdom) with colibri extension elements (parsed with tinyxml2,
-/// keeping line numbers). Parsing produces plain data in SI units and FRD body
-/// axes (`AircraftDescription`); `BuildAircraft` turns it into blocks. The
-/// format is documented in docs/aircraft-format.md.
+/// keeping line numbers). The parser knows no block kind: it reads the
+/// `<colibri:aircraft frame base_link>` attributes and the URDF, then hands
+/// every `colibri:` element under `<robot>` to the kind registered for it
+/// (registry/component.hpp; built-in kinds register in their own source files
+/// under src/components, plugins add theirs), which gives a `Component`.
+/// `BuildAircraft` builds the components' blocks (in their build stages) into
+/// one aircraft. The format is documented in docs/aircraft-format.md, checked
+/// against the registry by a test.
 ///
 /// Every error names the file, the line, the element and what is accepted.
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "colibri/components/blade_element_rotor.hpp"
-#include "colibri/components/disk_rotor.hpp"
-#include "colibri/components/mixer.hpp"
-#include "colibri/components/rigid_body.hpp"
-#include "colibri/components/sas.hpp"
 #include "colibri/core/aircraft.hpp"
+#include "colibri/core/flight_condition.hpp"
 #include "colibri/plugin/plugin_loader.hpp"
 #include "colibri/registry/component.hpp"
-#include "colibri/components/propulsion_model.hpp"
-#include "colibri/solvers/trim.hpp"
 
 namespace colibri {
-
-struct RotorDescription {
-  /// The fields every rotor model shares (name, pose, sense, speed, pitch,
-  /// rotor_inertia, omega_min, ...) live here whatever the model; with
-  /// model "disk" it is the whole DiskRotorConfig. `config.inflow` holds the
-  /// rotor's `inflow` attribute and, if a <colibri:coaxial> names it, its
-  /// partner, side, spacing / R and explicit coefficient (both models).
-  DiskRotorConfig config;
-  std::string model = "disk";  ///< "disk" (DiskRotor) or "blades" (BladeElementRotor)
-  /// model "blades": the blade-element fields; BuildAircraft copies the shared
-  /// fields from `config` into it.
-  BladeElementRotorConfig blades;
-  std::string link;
-  SourceLocation where;
-};
-
-struct PropulsionDescription {
-  std::string model;  ///< registered plugin model name
-  PropulsionConfig config;
-  SourceLocation where;
-};
 
 struct AircraftDescription {
   std::string name;            ///< the robot's name
@@ -52,22 +31,31 @@ struct AircraftDescription {
   std::string frame = "FRD";   ///< body axes the file is written in (FRD or FLU)
   std::string base_link;
   SourceLocation robot_where;  ///< the <robot> element
-  RigidBodyConfig body;        ///< lumped mass, inertia about the CG (FRD), drag, clamp
   Eigen::Vector3d cg = Eigen::Vector3d::Zero();  ///< CG in the base link frame, FRD [m]
-  SourceLocation body_where;
-  std::vector<RotorDescription> rotors;
-  std::vector<PropulsionDescription> propulsion;
-  /// The plugins found for this description (set when it has propulsion).
-  std::shared_ptr<PluginRegistry> plugins;
-  std::vector<InputSpec> inputs;  ///< pilot inputs (the mixer's)
-  bool has_mixer = false;
-  MixerConfig mixer;
-  SourceLocation mixer_where;
-  bool has_sas = false;
-  SasConfig sas;
-  SourceLocation sas_where;
   Environment environment;
   FlightCondition flight_condition;  ///< the default trim condition
+  /// The parsed elements, in document order (each kind's own Component).
+  std::vector<std::shared_ptr<Component>> components;
+  /// The plugins found for this description (set when it used one).
+  std::shared_ptr<PluginRegistry> plugins;
+
+  /// The components of type T (a kind's own Component class), in document order.
+  template <class T>
+  std::vector<T*> All() const {
+    std::vector<T*> out;
+    for (const auto& c : components)
+      if (auto* t = dynamic_cast<T*>(c.get())) out.push_back(t);
+    return out;
+  }
+  /// The component that declares block `name`, as type T; std::out_of_range if none.
+  template <class T>
+  T& Get(const std::string& block) const {
+    for (const auto& c : components)
+      for (const auto& n : c->block_names)
+        if (n == block)
+          if (auto* t = dynamic_cast<T*>(c.get())) return *t;
+    throw std::out_of_range("no component of that type declares block '" + block + "'");
+  }
 };
 
 /// Parses a description file. Throws ConfigError ("file:line: <element>: ...").

@@ -214,6 +214,18 @@ struct DescriptionContext {
   std::map<std::string, int> names_;
 };
 
+/// A command as every block that reads it declares it (BuildContext::Commands).
+struct CommandRead {
+  std::string signal;
+  Dimension dimension = Dimension::kNone;
+  double min = 0.0, max = 0.0;  ///< the intersection of the readers' ranges
+  bool input_if_unmixed = false;
+  std::string readers;   ///< "rotor 'rotor1', the propulsion model 'm' of 'motor2'"
+  std::string declared;  ///< the readers' declarations joined by " and "
+  std::string hint;      ///< the first reader's
+  SourceLocation where;  ///< the element of the first reader
+};
+
 /// What a component's Build sees.
 class BuildContext {
  public:
@@ -235,6 +247,10 @@ class BuildContext {
   /// Commands a block declares that this component drives (a mixer's
   /// effectors): they are then not aircraft inputs nor errors.
   virtual void Drive(const std::string& command) = 0;
+  /// The commands the blocks built so far read, each signal once, in the
+  /// order first declared. A signal read with two dimensions, or with ranges
+  /// that do not overlap, is a ConfigError when the second block is added.
+  virtual std::vector<CommandRead> Commands() const = 0;
 };
 
 /// A parsed element: the configuration of the block(s) it will build.
@@ -246,7 +262,11 @@ class Component {
   /// The block name(s) it declares, for locating Finalize's errors.
   std::vector<std::string> block_names;
 
-  /// First pass, document order: pilot inputs and the like (BuildContext).
+  /// After every element is parsed, document order: cross-element rules and
+  /// settings within a family of kinds (a coaxial pair sets its two rotors'
+  /// partners). `all` is every component of the description.
+  virtual void Resolve(const std::vector<Component*>& all) { (void)all; }
+  /// First pass of the build, document order: pilot inputs and the like.
   virtual void Declare(BuildContext&) const {}
   /// Order of Build calls (lower first); ties in document order.
   virtual int build_stage() const = 0;
