@@ -32,6 +32,7 @@ add_library(colibri
   registry/component_registry.cpp
   description/urdf_reader.cpp
   description/parse_aircraft.cpp
+  description/elements_doc.cpp
   components/propulsion_model.cpp
   plugin/plugin_loader.cpp
 )

@@ -21,17 +21,7 @@ class PropulsionKind final : public ComponentKind {
  public:
   PropulsionKind(PropulsionModelDeclaration d, std::function<BlockPtr(const PropulsionConfig&)> create)
       : decl_(std::move(d)), create_(std::move(create)) {
-    spec_.element = "colibri:propulsion";
-    spec_.model = decl_.name;
-    spec_.doc = decl_.description + " (" + decl_.library + "); reads " + decl_.DescribeInput() + ".";
-    spec_.attributes = {
-        {"name", true, "a name not used by another block", "the drive's block name"},
-        {"rotor", true, "a <colibri:rotor> with <colibri:speed mode=\"state\" propulsion=\"<name>\">", "the rotor it drives"},
-        {"model", true, "a propulsion model a plugin provides (colibri plugins)", "the model"},
-        {"input", false, "a signal name (default <name>." + decl_.input_name + ")", "the signal the model reads"}};
-    for (const PropulsionParamSpec& p : decl_.params)
-      spec_.params.push_back({p.name, p.dimension, p.required, p.default_value, false,
-                              p.description ? p.description : ""});
+    spec_ = PropulsionElementSpec(decl_);
   }
   const ElementSpec& spec() const override { return spec_; }
   std::unique_ptr<Component> Parse(const ElementReader& e, DescriptionContext& ctx) const override {
@@ -60,6 +50,23 @@ class PropulsionKind final : public ComponentKind {
 };
 
 }  // namespace
+
+ElementSpec PropulsionElementSpec(const PropulsionModelDeclaration& d) {
+  ElementSpec s;
+  s.element = "colibri:propulsion";
+  s.model = d.name;
+  s.doc = d.description + (d.library.empty() ? "" : " (" + d.library + ")") + "; reads " +
+          d.DescribeInput() + ".";
+  s.attributes = {
+      {"name", true, "a name not used by another block", "the drive's block name"},
+      {"rotor", true, "a <colibri:rotor> with <colibri:speed mode=\"state\" propulsion=\"<name>\">", "the rotor it drives"},
+      {"model", true, "a propulsion model a plugin provides (colibri plugins)", "the model"},
+      {"input", false, "a signal name (default <name>." + d.input_name + ")", "the signal the model reads"}};
+  for (const PropulsionParamSpec& p : d.params)
+    s.params.push_back({p.name, p.dimension, p.required, p.default_value, false,
+                        p.description ? p.description : ""});
+  return s;
+}
 
 std::string PropulsionModelDeclaration::DescribeInput() const {
   std::string s = input_name + " [" + SiUnit(input_dimension) + "]";

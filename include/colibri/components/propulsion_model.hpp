@@ -49,6 +49,7 @@
 #include "colibri/core/aircraft.hpp"
 #include "colibri/core/block.hpp"
 #include "colibri/core/units.hpp"
+#include "colibri/registry/component.hpp"
 
 namespace colibri {
 
@@ -218,6 +219,10 @@ struct PropulsionModelDeclaration {
 /// the model's parameters, and builds the block with `create` after the rotor
 /// it drives, taking that rotor's inertia, load-torque state and nominal speed
 /// from its RotorFacts.
+/// The ElementSpec of `<colibri:propulsion model="<declaration.name>">`: the
+/// attributes every propulsion model shares and the model's parameters.
+ElementSpec PropulsionElementSpec(const PropulsionModelDeclaration& declaration);
+
 std::shared_ptr<const ComponentKind> MakePropulsionKind(
     PropulsionModelDeclaration declaration,
     std::function<BlockPtr(const PropulsionConfig&)> create);

@@ -65,6 +65,13 @@ AircraftDescription ParseAircraftFile(const std::string& path);
 /// the blocks are reported with the location of the element that declared them.
 std::unique_ptr<Aircraft> BuildAircraft(const AircraftDescription& description);
 
+/// The reference of every element the built-in kinds read, generated from
+/// their ElementSpecs (Markdown: docs/elements.md is this text, checked by a
+/// test; `colibri elements` prints it), with the attributes every propulsion
+/// model's `<colibri:propulsion>` shares (its parameters are the model's own:
+/// `colibri plugins`).
+std::string DescribeBuiltInElements();
+
 /// ParseAircraftFile then BuildAircraft.
 std::unique_ptr<Aircraft> LoadAircraft(const std::string& path);
 
