@@ -869,32 +869,34 @@ const std::string kData = std::string(COLIBRI_SOURCE_DIR) + "/tests/description/
 
 TEST(BladeElementRotorDescription, ParsesEveryBladeParameterInSi) {
   const colibri::AircraftDescription d = colibri::ParseAircraftFile(kData + "blade_rotor.urdf");
-  ASSERT_EQ(d.rotors.size(), 2u);
-  const auto& u = d.rotors[0];
+  ASSERT_EQ(d.All<colibri::RotorElement>().size(), 2u);
+  const auto blade_rotors = d.All<colibri::BladeElementRotorElement>();
+  ASSERT_EQ(blade_rotors.size(), 2u);  // both rotors are model="blades"
+  const auto& u = *blade_rotors[0];
   EXPECT_EQ(u.model, "blades");
   EXPECT_EQ(u.config.flap, FlapModel::kHinged);
-  EXPECT_EQ(u.blades.airfoil, AirfoilModel::kTable);
-  ASSERT_TRUE(u.blades.table);
-  EXPECT_EQ(u.blades.table->num_polars(), 6);  // the generic set: 6 thicknesses
-  EXPECT_EQ(u.blades.tip_loss, TipLossModel::kFactor);
+  EXPECT_EQ(u.config.airfoil, AirfoilModel::kTable);
+  ASSERT_TRUE(u.config.table);
+  EXPECT_EQ(u.config.table->num_polars(), 6);  // the generic set: 6 thicknesses
+  EXPECT_EQ(u.config.tip_loss, TipLossModel::kFactor);
   // Every number below is the file's literal times its unit (exact or 1e-15).
-  EXPECT_NEAR(u.blades.tip_chord, 0.10, 1e-15);
-  EXPECT_EQ(u.blades.thickness, 0.24);
-  EXPECT_EQ(u.blades.tip_thickness, 0.12);
-  EXPECT_EQ(u.blades.hinge_offset, 0.05);
-  EXPECT_EQ(u.blades.blade_mass, 4.0);
-  EXPECT_EQ(u.blades.flap_moment, 3.8);  // kg*m, SI as written
-  EXPECT_EQ(u.blades.flap_damping, 20.0);
-  EXPECT_EQ(u.blades.tip_loss_factor, 0.97);
-  EXPECT_EQ(u.blades.induced_power_factor, 1.15);
-  EXPECT_NEAR(u.blades.initial_azimuth, M_PI / 6.0, 1e-15);
+  EXPECT_NEAR(u.config.tip_chord, 0.10, 1e-15);
+  EXPECT_EQ(u.config.thickness, 0.24);
+  EXPECT_EQ(u.config.tip_thickness, 0.12);
+  EXPECT_EQ(u.config.hinge_offset, 0.05);
+  EXPECT_EQ(u.config.blade_mass, 4.0);
+  EXPECT_EQ(u.config.flap_moment, 3.8);  // kg*m, SI as written
+  EXPECT_EQ(u.config.flap_damping, 20.0);
+  EXPECT_EQ(u.config.tip_loss_factor, 0.97);
+  EXPECT_EQ(u.config.induced_power_factor, 1.15);
+  EXPECT_NEAR(u.config.initial_azimuth, M_PI / 6.0, 1e-15);
   EXPECT_EQ(u.config.radial_points, 10);
-  const auto& l = d.rotors[1];
-  EXPECT_EQ(l.blades.tip_loss, TipLossModel::kPrandtl);
-  EXPECT_EQ(l.blades.drag1, 0.001);
+  const auto& l = *blade_rotors[1];
+  EXPECT_EQ(l.config.tip_loss, TipLossModel::kPrandtl);
+  EXPECT_EQ(l.config.drag1, 0.001);
   EXPECT_EQ(l.config.radial_points, 12);  // the blade model's default
-  ASSERT_TRUE(l.blades.table);
-  EXPECT_NE(l.blades.table->source().find("generic_symmetric.csv"), std::string::npos);
+  ASSERT_TRUE(l.config.table);
+  EXPECT_NE(l.config.table->source().find("generic_symmetric.csv"), std::string::npos);
 
   // It builds: the blocks are blade-element rotors with their clock and blades.
   const auto ac = colibri::BuildAircraft(d);
@@ -971,14 +973,20 @@ TEST(BladeElementRotorDescription, BadValuesAreLocated) {
   COLIBRI_EXPECT_THROW_WITH(
       ParseAircraftFile(Variant("airfoil=\"generic\" tip_loss=\"factor\"", "airfoil=\"generic\" small_angle=\"true\"")),
       ConfigError, "small_angle=\"true\" applies to airfoil=\"linear\" only");
-  // A disk rotor refuses the blade model's attributes and parameters.
+  // A disk rotor refuses the blade model's attributes and parameters: its
+  // element accepts only the disk model's (the lower rotor, line 62).
   COLIBRI_EXPECT_THROW_WITH(
       ParseAircraftFile(Variant("sense=\"cw\" model=\"blades\"", "sense=\"cw\" model=\"disk\"",
                                 "\"drag1\"", "\"drag2\"")),
-      ConfigError, ":62:", "attribute 'airfoil' applies to model=\"blades\" only");
+      ConfigError, ":62:", "<colibri:rotor name='lower'>", "unknown attribute 'airfoil'",
+      "(accepted: name, link, sense, model");
+  // Without the blade-only attributes, the first refused is the parameter.
   COLIBRI_EXPECT_THROW_WITH(
-      ParseAircraftFile(Variant("sense=\"cw\" model=\"blades\"", "sense=\"cw\" model=\"disk\"")),
-      ConfigError, "unknown parameter 'drag1'");
+      ParseAircraftFile(Variant("sense=\"cw\" model=\"blades\"", "sense=\"cw\" model=\"disk\"",
+                                "\n                 airfoil=\"../../../data/airfoils/generic_symmetric.csv\" "
+                                "tip_loss=\"prandtl\"",
+                                "")),
+      ConfigError, "<colibri:rotor name='lower'>", "unknown parameter 'drag1'");
   std::remove((::testing::TempDir() + "blade_rotor_variant.urdf").c_str());
 }
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "colibri/colibri.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 #include "colibri/testing/block_harness.hpp"
 
 namespace {

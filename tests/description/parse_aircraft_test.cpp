@@ -29,10 +29,12 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "colibri/colibri.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 #include "colibri/description/aircraft_description.hpp"
 #include "quadrotor.hpp"
 #include "support/matchers.hpp"
@@ -231,6 +233,58 @@ double X(const Aircraft& ac, const OperatingPoint& op, const std::string& name) 
   return op.x[ac.StateIndex(name)];
 }
 
+// The parsed components (each kind's own Component, in document order;
+// description/aircraft_description.hpp) and the blocks built from them.
+
+// The description's rigid body: mass and inertia about the CG, drag, clamp.
+const RigidBodyConfig& Body(const AircraftDescription& d) {
+  const std::vector<RigidBodyElement*> b = d.All<RigidBodyElement>();
+  if (b.size() != 1)
+    throw std::runtime_error("the description has " + std::to_string(b.size()) +
+                             " rigid bodies, not one");
+  return b[0]->config;
+}
+
+// The k-th rotor element, of any model (std::out_of_range if none).
+const RotorElement& RotorAt(const AircraftDescription& d, size_t k) {
+  return *d.All<RotorElement>().at(k);
+}
+
+// The configuration of the k-th rotor, which must be a model="disk" one.
+const DiskRotorConfig& Disk(const AircraftDescription& d, size_t k) {
+  const auto* r = dynamic_cast<const DiskRotorElement*>(&RotorAt(d, k));
+  if (r == nullptr) throw std::runtime_error("rotor " + std::to_string(k) + " is not a disk rotor");
+  return r->config;
+}
+
+// The configuration of the k-th rotor, which must be a model="blades" one.
+const BladeElementRotorConfig& Blades(const AircraftDescription& d, size_t k) {
+  const auto* r = dynamic_cast<const BladeElementRotorElement*>(&RotorAt(d, k));
+  if (r == nullptr)
+    throw std::runtime_error("rotor " + std::to_string(k) + " is not a blade-element rotor");
+  return r->config;
+}
+
+// The only block of type B in a built aircraft (its mixer, its SAS).
+template <class B>
+const B& OnlyBlock(const Aircraft& ac) {
+  const B* found = nullptr;
+  for (int i = 0; i < ac.num_blocks(); ++i)
+    if (const auto* b = dynamic_cast<const B*>(&ac.block(i))) {
+      if (found != nullptr) throw std::runtime_error("more than one block of the type asked for");
+      found = b;
+    }
+  if (found == nullptr) throw std::runtime_error("no block of the type asked for");
+  return *found;
+}
+
+// The built aircraft's input names, in order.
+std::vector<std::string> InputNames(const Aircraft& ac) {
+  std::vector<std::string> out;
+  for (int i = 0; i < ac.num_inputs(); ++i) out.push_back(ac.input(i).name);
+  return out;
+}
+
 // ---------------------------------------------------------------------------
 // 1. Good files.
 // ---------------------------------------------------------------------------
@@ -242,17 +296,20 @@ TEST_F(GoodFiles, ExampleQuadrotorParses) {
   EXPECT_EQ(d.base_link, "base_link");
   // Mass and inertia: the base link's <inertial>, the only one, at the origin,
   // so they pass through no arithmetic (exact).
-  EXPECT_EQ(d.body.mass, 1.5);
-  EXPECT_EQ(d.body.inertia, Eigen::Matrix3d(Eigen::Vector3d(0.029, 0.029, 0.055).asDiagonal()));
+  EXPECT_EQ(Body(d).mass, 1.5);
+  EXPECT_EQ(Body(d).inertia, Eigen::Matrix3d(Eigen::Vector3d(0.029, 0.029, 0.055).asDiagonal()));
   EXPECT_EQ(d.cg, Eigen::Vector3d(0, 0, 0));
-  EXPECT_EQ(d.body.drag_area, Eigen::Vector3d(0.01, 0.01, 0.02));
-  EXPECT_FALSE(d.body.clamped);
-  EXPECT_EQ(d.body.load_sources,
+  EXPECT_EQ(Body(d).drag_area, Eigen::Vector3d(0.01, 0.01, 0.02));
+  EXPECT_FALSE(Body(d).clamped);
+  // The body's load sources are filled at the build: the built body's.
+  const std::unique_ptr<Aircraft> ac = BuildAircraft(d);
+  ASSERT_NE(ac->FindBlock("body"), nullptr);
+  EXPECT_EQ(dynamic_cast<const RigidBody&>(*ac->FindBlock("body")).config().load_sources,
             (std::vector<std::string>{"rotor1", "rotor2", "rotor3", "rotor4"}));
 
   // Rotors: layout of the file's header comment; the CG is at the base origin,
   // so the hub positions are the joint origins (exact).
-  ASSERT_EQ(d.rotors.size(), 4u);
+  ASSERT_EQ(d.All<RotorElement>().size(), 4u);
   const struct {
     const char* name;
     double x, y;
@@ -262,10 +319,10 @@ TEST_F(GoodFiles, ExampleQuadrotorParses) {
                    {"rotor3", 0.18, -0.18, RotationSense::kCw},
                    {"rotor4", -0.18, 0.18, RotationSense::kCw}};
   for (int k = 0; k < 4; ++k) {
-    const DiskRotorConfig& r = d.rotors[k].config;
+    const DiskRotorConfig& r = Disk(d, k);
     SCOPED_TRACE(r.name);
     EXPECT_EQ(r.name, expected[k].name);
-    EXPECT_EQ(d.rotors[k].link, std::string(expected[k].name) + "_link");
+    EXPECT_EQ(RotorAt(d, k).link, std::string(expected[k].name) + "_link");
     EXPECT_EQ(r.position, Eigen::Vector3d(expected[k].x, expected[k].y, -0.03));
     EXPECT_EQ(r.orientation,
               Eigen::Matrix3d(Eigen::Matrix3d::Identity()));  // rpy 0: thrust up (−z_FRD)
@@ -295,51 +352,53 @@ TEST_F(GoodFiles, ExampleQuadrotorParses) {
     EXPECT_TRUE(r.theta0_effector.empty());
   }
 
-  // Mixer: K and b of the file (rows rotor1..4, columns lat lon col ped).
-  ASSERT_TRUE(d.has_mixer);
-  EXPECT_EQ(d.mixer.name, "mixer");
+  // Mixer: K and b of the file (rows rotor1..4, columns lat lon col ped), in
+  // SI on the built mixer.
+  ASSERT_EQ(d.All<MixerElement>().size(), 1u);
+  const MixerConfig& mixer = OnlyBlock<Mixer>(*ac).config();
+  EXPECT_EQ(mixer.name, "mixer");
   Eigen::Matrix4d k;
   k << -50, 50, 100, 50,  //
       50, -50, 100, 50,   //
       50, 50, 100, -50,   //
       -50, -50, 100, -50;
-  ASSERT_EQ(d.mixer.k.rows(), 4);
-  ASSERT_EQ(d.mixer.k.cols(), 4);
-  EXPECT_EQ(d.mixer.k, Eigen::MatrixXd(k));
-  ASSERT_EQ(d.mixer.bias.size(), 4);
-  EXPECT_EQ(d.mixer.bias, Eigen::VectorXd(Eigen::VectorXd::Constant(4, 620.0)));
-  ASSERT_EQ(d.mixer.effectors.size(), 4u);
+  ASSERT_EQ(mixer.k.rows(), 4);
+  ASSERT_EQ(mixer.k.cols(), 4);
+  EXPECT_EQ(mixer.k, Eigen::MatrixXd(k));
+  ASSERT_EQ(mixer.bias.size(), 4);
+  EXPECT_EQ(mixer.bias, Eigen::VectorXd(Eigen::VectorXd::Constant(4, 620.0)));
+  ASSERT_EQ(mixer.effectors.size(), 4u);
   for (int i = 0; i < 4; ++i) {
-    EXPECT_EQ(d.mixer.effectors[i].name, std::string(expected[i].name) + ".omega");
-    EXPECT_EQ(d.mixer.effectors[i].unit, "rad/s");
-    EXPECT_EQ(d.mixer.effectors[i].lower, 150.0);
-    EXPECT_EQ(d.mixer.effectors[i].upper, 1200.0);
+    EXPECT_EQ(mixer.effectors[i].name, std::string(expected[i].name) + ".omega");
+    EXPECT_EQ(mixer.effectors[i].unit, "rad/s");
+    EXPECT_EQ(mixer.effectors[i].lower, 150.0);
+    EXPECT_EQ(mixer.effectors[i].upper, 1200.0);
   }
-  std::vector<std::string> inputs;
-  for (const auto& in : d.inputs) inputs.push_back(in.name);
+  const std::vector<std::string> inputs = InputNames(*ac);
   EXPECT_EQ(inputs, (std::vector<std::string>{"lat", "lon", "col", "ped"}));
   // The SAS sits between the pilot and the mixer.
-  EXPECT_EQ(d.mixer.signals,
+  EXPECT_EQ(mixer.signals,
             (std::vector<std::string>{"sas.lat", "sas.lon", "sas.col", "sas.ped"}));
 
   // SAS gains: rows lat lon col ped, columns p q r phi theta.
-  ASSERT_TRUE(d.has_sas);
-  EXPECT_TRUE(d.sas.engaged);
-  EXPECT_EQ(d.sas.inputs, inputs);
-  EXPECT_EQ(d.sas.feedback,
+  ASSERT_EQ(d.All<SasElement>().size(), 1u);
+  const SasConfig& sas = OnlyBlock<Sas>(*ac).config();
+  EXPECT_TRUE(sas.engaged);
+  EXPECT_EQ(sas.inputs, inputs);
+  EXPECT_EQ(sas.feedback,
             (std::vector<std::string>{"body.p", "body.q", "body.r", "body.phi", "body.theta"}));
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(4, 5);
   g(0, 0) = 0.5, g(0, 3) = 2.0, g(1, 1) = 0.5, g(1, 4) = 2.0, g(3, 2) = 3.0;
-  ASSERT_EQ(d.sas.gains.rows(), 4);
-  ASSERT_EQ(d.sas.gains.cols(), 5);
-  EXPECT_EQ(d.sas.gains, g);
+  ASSERT_EQ(sas.gains.rows(), 4);
+  ASSERT_EQ(sas.gains.cols(), 5);
+  EXPECT_EQ(sas.gains, g);
 
   // Where each block was declared (for the messages of BuildAircraft).
   const std::string text = Slurp(kExample);
-  EXPECT_EQ(d.rotors[2].where.line, LineOf(text, "<colibri:rotor name=\"rotor3\""));
-  EXPECT_EQ(d.rotors[2].where.element, "colibri:rotor name='rotor3'");
-  EXPECT_EQ(d.mixer_where.line, LineOf(text, "<colibri:mixer"));
-  EXPECT_EQ(d.sas_where.line, LineOf(text, "<colibri:sas"));
+  EXPECT_EQ(RotorAt(d, 2).where.line, LineOf(text, "<colibri:rotor name=\"rotor3\""));
+  EXPECT_EQ(RotorAt(d, 2).where.element, "colibri:rotor name='rotor3'");
+  EXPECT_EQ(d.All<MixerElement>()[0]->where.line, LineOf(text, "<colibri:mixer"));
+  EXPECT_EQ(d.All<SasElement>()[0]->where.line, LineOf(text, "<colibri:sas"));
 }
 
 TEST_F(GoodFiles, ExampleQuadrotorIsTheHostAppAircraft) {
@@ -384,34 +443,37 @@ TEST_F(GoodFiles, CheckUrdfAcceptsTheExampleAndTheTestFiles) {
 
 TEST_F(GoodFiles, MixerRowsBindToRotorEffectorsAndTheSasRewiresTheMixerInputs) {
   const AircraftDescription d = Parse(kMixed);
+  // The mixer's rows, inputs and the SAS gains are made at the build.
+  auto ac = BuildAircraft(d);
+  const MixerConfig& mixer = OnlyBlock<Mixer>(*ac).config();
+  const SasConfig& sas = OnlyBlock<Sas>(*ac).config();
   // Rows in file order, named after what they drive.
-  ASSERT_EQ(d.mixer.effectors.size(), 2u);
-  EXPECT_EQ(d.mixer.effectors[0].name, "upper.omega");
-  EXPECT_EQ(d.mixer.effectors[1].name, "lower.omega");
-  EXPECT_EQ(d.rotors[0].config.speed.signal, "upper.omega");
-  EXPECT_EQ(d.rotors[1].config.speed.signal, "lower.omega");
+  ASSERT_EQ(mixer.effectors.size(), 2u);
+  EXPECT_EQ(mixer.effectors[0].name, "upper.omega");
+  EXPECT_EQ(mixer.effectors[1].name, "lower.omega");
+  EXPECT_EQ(Disk(d, 0).speed.signal, "upper.omega");
+  EXPECT_EQ(Disk(d, 1).speed.signal, "lower.omega");
   Eigen::Matrix2d k;
   k << 100, 50, 100, -50;
-  ASSERT_EQ(d.mixer.k.rows(), 2);
-  ASSERT_EQ(d.mixer.k.cols(), 2);
-  EXPECT_EQ(d.mixer.k, Eigen::MatrixXd(k));
+  ASSERT_EQ(mixer.k.rows(), 2);
+  ASSERT_EQ(mixer.k.cols(), 2);
+  EXPECT_EQ(mixer.k, Eigen::MatrixXd(k));
   // The pilot inputs stay the mixer's inputs; the mixer reads the SAS outputs.
-  ASSERT_EQ(d.inputs.size(), 2u);
-  EXPECT_EQ(d.inputs[0].name, "col");
-  EXPECT_EQ(d.inputs[1].name, "ped");
-  EXPECT_EQ(d.sas.inputs, (std::vector<std::string>{"col", "ped"}));
-  EXPECT_EQ(d.mixer.signals, (std::vector<std::string>{"sas.col", "sas.ped"}));
+  ASSERT_EQ(ac->num_inputs(), 2);
+  EXPECT_EQ(ac->input(0).name, "col");
+  EXPECT_EQ(ac->input(1).name, "ped");
+  EXPECT_EQ(sas.inputs, (std::vector<std::string>{"col", "ped"}));
+  EXPECT_EQ(mixer.signals, (std::vector<std::string>{"sas.col", "sas.ped"}));
   // Gain rows are placed by input name, not file order (ped is written first).
   Eigen::Matrix2d g;
   g << 0, 0.5, 2, 0;
-  ASSERT_EQ(d.sas.gains.rows(), 2);
-  ASSERT_EQ(d.sas.gains.cols(), 2);
-  EXPECT_EQ(d.sas.gains, Eigen::MatrixXd(g));
+  ASSERT_EQ(sas.gains.rows(), 2);
+  ASSERT_EQ(sas.gains.cols(), 2);
+  EXPECT_EQ(sas.gains, Eigen::MatrixXd(g));
 
   // In the built aircraft the mixer reads sas.ped, not ped: with the SAS
   // output at 0.1 and the pilot's ped at 0, the upper.omega row is
   // x − (600 + 100·0 + 50·0.1) = 600 − 605 = −5 (exact in doubles).
-  auto ac = BuildAircraft(d);
   OperatingPoint op = ac->DefaultOperatingPoint();
   op.x[ac->StateIndex("upper.omega")] = 600.0;
   op.x[ac->StateIndex("sas.ped")] = 0.1;
@@ -435,10 +497,10 @@ TEST_F(GoodFiles, EverythingFileGivesEveryValueInSi) {
   EXPECT_NEAR(e.wind_ned.x(), 10.0 * 1852.0 / 3600.0, kTight * 5);              // 10 kt
   EXPECT_NEAR(e.wind_ned.y(), 10.0, kTight * 10);                               // 36 km/h
   EXPECT_NEAR(e.wind_ned.z(), kFt, kTight);                                     // 1 ft/s
-  EXPECT_NEAR(d.body.drag_area.x(), kFt * kFt, kTight);                         // 1 ft²
-  EXPECT_NEAR(d.body.drag_area.y(), 100.0 * kIn * kIn, kTight);                 // 100 in²
-  EXPECT_NEAR(d.body.drag_area.z(), 0.2, kTight);                               // 2000 cm²
-  EXPECT_FALSE(d.body.clamped);  // no <colibri:test_stand/> (kBase has one)
+  EXPECT_NEAR(Body(d).drag_area.x(), kFt * kFt, kTight);                         // 1 ft²
+  EXPECT_NEAR(Body(d).drag_area.y(), 100.0 * kIn * kIn, kTight);                 // 100 in²
+  EXPECT_NEAR(Body(d).drag_area.z(), 0.2, kTight);                               // 2000 cm²
+  EXPECT_FALSE(Body(d).clamped);  // no <colibri:test_stand/> (kBase has one)
   const FlightCondition& f = d.flight_condition;
   EXPECT_NEAR(f.airspeed, 20.0 * 1852.0 / 3600.0, kTight * 10);  // 20 kt
   EXPECT_NEAR(f.climb_rate, 5.0 * kFt, kTight);                  // 5 ft/s
@@ -447,11 +509,11 @@ TEST_F(GoodFiles, EverythingFileGivesEveryValueInSi) {
   EXPECT_NEAR(f.heading, kPi / 2.0, kTight);
   EXPECT_EQ(f.altitude, 150.0);
   // Tensor element ixz = −0.1 as written (see InertiaConvention).
-  EXPECT_EQ(d.body.mass, 20.0);
-  EXPECT_EQ(d.body.inertia(0, 2), -0.1);
+  EXPECT_EQ(Body(d).mass, 20.0);
+  EXPECT_EQ(Body(d).inertia(0, 2), -0.1);
 
-  ASSERT_EQ(d.rotors.size(), 2u);
-  const DiskRotorConfig& m = d.rotors[0].config;
+  ASSERT_EQ(d.All<RotorElement>().size(), 2u);
+  const DiskRotorConfig& m = Disk(d, 0);
   EXPECT_EQ(m.name, "main");
   EXPECT_EQ(m.sense, RotationSense::kCcw);
   EXPECT_EQ(m.flap, FlapModel::kHinged);
@@ -478,7 +540,7 @@ TEST_F(GoodFiles, EverythingFileGivesEveryValueInSi) {
   EXPECT_EQ(m.theta1s_effector, "main.theta1s");
   EXPECT_EQ(m.position, Eigen::Vector3d(0, 0, -0.5));  // CG at the base origin
 
-  const DiskRotorConfig& t = d.rotors[1].config;
+  const DiskRotorConfig& t = Disk(d, 1);
   EXPECT_EQ(t.name, "tail");
   EXPECT_EQ(t.sense, RotationSense::kCw);  // from the component file
   EXPECT_EQ(t.flap, FlapModel::kRigid);
@@ -503,36 +565,40 @@ TEST_F(GoodFiles, EverythingFileGivesEveryValueInSi) {
   EXPECT_NEAR((thrust - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, kTight);
   EXPECT_EQ(t.position, Eigen::Vector3d(-1.2, 0, -0.3));
 
-  // Mixer: pitch effectors in degrees, the squared speed in rad²/s².
-  EXPECT_EQ(d.mixer.name, "mix");
-  ASSERT_EQ(d.mixer.effectors.size(), 4u);
-  ASSERT_EQ(d.mixer.k.cols(), 4);
-  EXPECT_EQ(d.mixer.effectors[0].unit, "rad");
-  EXPECT_NEAR(d.mixer.bias[0], 8.0 * kDeg, kTight);
-  EXPECT_NEAR(d.mixer.k(0, 2), 4.0 * kDeg, kTight);
-  EXPECT_EQ(d.mixer.effectors[0].lower, 0.0);
-  EXPECT_NEAR(d.mixer.effectors[0].upper, 16.0 * kDeg, kTight);
-  EXPECT_NEAR(d.mixer.k(1, 0), 5.0 * kDeg, kTight);
-  EXPECT_NEAR(d.mixer.k(2, 1), -5.0 * kDeg, kTight);
-  EXPECT_NEAR(d.mixer.effectors[2].lower, -8.0 * kDeg, kTight);
-  EXPECT_EQ(d.mixer.effectors[3].name, "tail.w2");
-  EXPECT_EQ(d.mixer.effectors[3].unit, "rad^2/s^2");
-  EXPECT_EQ(d.mixer.bias[3], 40000.0);
-  EXPECT_EQ(d.mixer.k(3, 3), 20000.0);
-  EXPECT_EQ(d.mixer.effectors[3].upper, 90000.0);
+  // Mixer: pitch effectors in degrees, the squared speed in rad²/s² (in SI
+  // on the built mixer).
+  auto ac = LoadAircraft((kData / "everything.urdf").string());
+  const MixerConfig& mixer = OnlyBlock<Mixer>(*ac).config();
+  const SasConfig& sas = OnlyBlock<Sas>(*ac).config();
+  EXPECT_EQ(mixer.name, "mix");
+  ASSERT_EQ(mixer.effectors.size(), 4u);
+  ASSERT_EQ(mixer.k.cols(), 4);
+  EXPECT_EQ(mixer.effectors[0].unit, "rad");
+  EXPECT_NEAR(mixer.bias[0], 8.0 * kDeg, kTight);
+  EXPECT_NEAR(mixer.k(0, 2), 4.0 * kDeg, kTight);
+  EXPECT_EQ(mixer.effectors[0].lower, 0.0);
+  EXPECT_NEAR(mixer.effectors[0].upper, 16.0 * kDeg, kTight);
+  EXPECT_NEAR(mixer.k(1, 0), 5.0 * kDeg, kTight);
+  EXPECT_NEAR(mixer.k(2, 1), -5.0 * kDeg, kTight);
+  EXPECT_NEAR(mixer.effectors[2].lower, -8.0 * kDeg, kTight);
+  EXPECT_EQ(mixer.effectors[3].name, "tail.w2");
+  EXPECT_EQ(mixer.effectors[3].unit, "rad^2/s^2");
+  EXPECT_EQ(mixer.bias[3], 40000.0);
+  EXPECT_EQ(mixer.k(3, 3), 20000.0);
+  EXPECT_EQ(mixer.effectors[3].upper, 90000.0);
   // SAS: named "aug", so the mixer reads aug.<input>; disengaged.
-  EXPECT_EQ(d.sas.name, "aug");
-  EXPECT_FALSE(d.sas.engaged);
-  EXPECT_EQ(d.mixer.signals,
+  EXPECT_EQ(sas.name, "aug");
+  EXPECT_FALSE(sas.engaged);
+  EXPECT_EQ(mixer.signals,
             (std::vector<std::string>{"aug.lat", "aug.lon", "aug.col", "aug.ped"}));
   Eigen::MatrixXd g = Eigen::MatrixXd::Zero(4, 3);
   g(0, 0) = 0.1, g(1, 1) = 0.1, g(3, 2) = 0.2;
-  ASSERT_EQ(d.sas.gains.rows(), 4);
-  ASSERT_EQ(d.sas.gains.cols(), 3);
-  EXPECT_EQ(d.sas.gains, g);
+  ASSERT_EQ(sas.gains.rows(), 4);
+  ASSERT_EQ(sas.gains.cols(), 3);
+  EXPECT_EQ(sas.gains, g);
 
-  // The description is consistent with the blocks: it builds.
-  auto ac = LoadAircraft((kData / "everything.urdf").string());
+  // The description is consistent with the blocks: it builds (above), and
+  // the blocks have what the file asks for.
   EXPECT_GE(ac->FindState("main.beta0"), 0);  // hinged: flapping states
   EXPECT_GE(ac->FindState("tail.w2"), 0);     // the mixer's effector
   EXPECT_GE(ac->FindState("tail.speed"), 0);  // the speed loop's state
@@ -558,7 +624,7 @@ TEST_F(ComponentFiles, InstanceParameterOverridesTheComponents) {
               R"(<colibri:rotor name="r1" link="hub_link" sense="ccw" file="comp/blade.xml">
     <colibri:param name="theta0" value="20" unit="deg"/>)");
   const AircraftDescription d = Parse(xml);
-  const DiskRotorConfig& r = d.rotors.at(0).config;
+  const DiskRotorConfig& r = Disk(d, 0);
   EXPECT_NEAR(r.theta0, 20.0 * kDeg, kTight);  // the instance's, not the component's 0.25 rad
   // The rest is the component's (exact: SI values, no arithmetic).
   EXPECT_EQ(r.num_blades, 3);
@@ -582,8 +648,8 @@ TEST_F(ComponentFiles, InstanceMaySupplyARequiredParameterTheComponentLacks) {
               R"(<colibri:rotor name="r1" link="hub_link" sense="ccw" file="comp/blade.xml">
     <colibri:param name="radius" value="9" unit="in"/>)");
   const AircraftDescription d = Parse(xml);
-  EXPECT_NEAR(d.rotors.at(0).config.radius, 9.0 * kIn, kTight);  // 0.2286 m
-  EXPECT_EQ(d.rotors.at(0).config.chord, 0.025);                 // the component's
+  EXPECT_NEAR(Disk(d, 0).radius, 9.0 * kIn, kTight);  // 0.2286 m
+  EXPECT_EQ(Disk(d, 0).chord, 0.025);                 // the component's
 }
 
 TEST_F(ComponentFiles, SpeedControlsAndSenseComeFromTheComponentUnlessTheInstanceHasThem) {
@@ -617,16 +683,16 @@ TEST_F(ComponentFiles, SpeedControlsAndSenseComeFromTheComponentUnlessTheInstanc
 </robot>
 )";
   const AircraftDescription d = Parse(xml);
-  ASSERT_EQ(d.rotors.size(), 2u);
-  const DiskRotorConfig& a = d.rotors[0].config;
-  const DiskRotorConfig& b = d.rotors[1].config;
+  ASSERT_EQ(d.All<RotorElement>().size(), 2u);
+  const DiskRotorConfig& a = Disk(d, 0);
+  const DiskRotorConfig& b = Disk(d, 1);
   EXPECT_EQ(a.sense, RotationSense::kCw);
   EXPECT_NEAR(a.speed.omega, 100.0 * kPi, kTight * 400);  // 3000 rpm = 100π rad/s
   EXPECT_EQ(a.theta0_effector, "pitch");
   EXPECT_EQ(b.sense, RotationSense::kCcw);
   EXPECT_EQ(b.speed.omega, 100.0);
   EXPECT_EQ(b.theta0_effector, "pitch");  // the instance has no <colibri:controls>
-  EXPECT_EQ(d.mixer.name, "mixer");       // the default name
+  EXPECT_EQ(OnlyBlock<Mixer>(*BuildAircraft(d)).config().name, "mixer");  // the default name
 }
 
 TEST_F(ComponentFiles, PathIsRelativeToTheIncludingFile) {
@@ -636,8 +702,8 @@ TEST_F(ComponentFiles, PathIsRelativeToTheIncludingFile) {
   const std::string xml =
       Replace(kBase, R"(sense="ccw">)", R"(sense="ccw" file="comp/blade.xml">)");
   const AircraftDescription d = ParseAircraftFile(Write("sub/a.urdf", xml));
-  EXPECT_EQ(d.rotors.at(0).config.twist, -0.1);    // only the component sets the twist
-  EXPECT_EQ(d.rotors.at(0).config.radius, 0.127);  // the instance's radius overrides
+  EXPECT_EQ(Disk(d, 0).twist, -0.1);    // only the component sets the twist
+  EXPECT_EQ(Disk(d, 0).radius, 0.127);  // the instance's radius overrides
 }
 
 // ---------------------------------------------------------------------------
@@ -683,10 +749,10 @@ TEST_F(InertiaConvention, UrdfOffDiagonalsAreTensorElements) {
   // holds −0.1. One link at the CG: no arithmetic, exact.
   const AircraftDescription d =
       Parse(WithBody(Inertial("0 0 0", "0 0 0", "2.0", "1.0", "0", "-0.1", "2.0", "0", "1.5")));
-  EXPECT_EQ(d.body.inertia(0, 2), -0.1);
-  EXPECT_EQ(d.body.inertia(2, 0), -0.1);  // symmetric
-  EXPECT_EQ(d.body.inertia(0, 0), 1.0);
-  EXPECT_EQ(d.body.inertia(0, 1), 0.0);
+  EXPECT_EQ(Body(d).inertia(0, 2), -0.1);
+  EXPECT_EQ(Body(d).inertia(2, 0), -0.1);  // symmetric
+  EXPECT_EQ(Body(d).inertia(0, 0), 1.0);
+  EXPECT_EQ(Body(d).inertia(0, 1), 0.0);
 
   // The same product of inertia from geometry: two equal masses m = 1.25 kg at
   // (a, 0, a) and (−a, 0, −a), a = 0.2 m (forward-below and aft-above), each
@@ -699,15 +765,15 @@ TEST_F(InertiaConvention, UrdfOffDiagonalsAreTensorElements) {
       Parse(WithBody("", Link("fwd_low", "0.2 0 0.2", "0 0 0", iso) +
                              Link("aft_high", "-0.2 0 -0.2", "0 0 0", iso)),
             "g.urdf");
-  EXPECT_NEAR(g.body.mass, 2.5, kTight);
+  EXPECT_NEAR(Body(g).mass, 2.5, kTight);
   EXPECT_NEAR(g.cg.norm(), 0.0, kTight);
-  EXPECT_NEAR(g.body.inertia(0, 2), -0.1, kTight);
-  EXPECT_NEAR(g.body.inertia(2, 0), -0.1, kTight);
-  EXPECT_NEAR(g.body.inertia(0, 0), 0.12, kTight);
-  EXPECT_NEAR(g.body.inertia(1, 1), 0.22, kTight);
-  EXPECT_NEAR(g.body.inertia(2, 2), 0.12, kTight);
-  EXPECT_NEAR(g.body.inertia(0, 1), 0.0, kTight);
-  EXPECT_NEAR(g.body.inertia(1, 2), 0.0, kTight);
+  EXPECT_NEAR(Body(g).inertia(0, 2), -0.1, kTight);
+  EXPECT_NEAR(Body(g).inertia(2, 0), -0.1, kTight);
+  EXPECT_NEAR(Body(g).inertia(0, 0), 0.12, kTight);
+  EXPECT_NEAR(Body(g).inertia(1, 1), 0.22, kTight);
+  EXPECT_NEAR(Body(g).inertia(2, 2), 0.12, kTight);
+  EXPECT_NEAR(Body(g).inertia(0, 1), 0.0, kTight);
+  EXPECT_NEAR(Body(g).inertia(1, 2), 0.0, kTight);
 }
 
 TEST_F(InertiaConvention, FluFileFlipsTheXyAndXzElementsAndTheYAndZPositions) {
@@ -725,8 +791,8 @@ TEST_F(InertiaConvention, FluFileFlipsTheXyAndXzElementsAndTheYAndZPositions) {
   expected << 1.0, -0.01, -0.02,  //
       -0.01, 1.2, 0.03,           //
       -0.02, 0.03, 1.5;
-  EXPECT_NEAR((d.body.inertia - expected).norm(), 0.0, kTight);
-  EXPECT_NEAR((d.rotors.at(0).config.position - Eigen::Vector3d(0.0, 0.2, 0.5)).norm(), 0.0,
+  EXPECT_NEAR((Body(d).inertia - expected).norm(), 0.0, kTight);
+  EXPECT_NEAR((Disk(d, 0).position - Eigen::Vector3d(0.0, 0.2, 0.5)).norm(), 0.0,
               kTight);
 }
 
@@ -745,14 +811,14 @@ TEST_F(InertiaConvention, InertialOriginOffsetMovesTheCgAndAddsTheParallelAxisTe
       Inertial("0 0 0", "0 0 0", "3", "0.01", "0", "0", "0.02", "0", "0.03"),
       Link("payload", "0 0 0", "0 0 0",
            Inertial("0.4 0 0.2", "0 0 0", "1", "0.001", "0", "0", "0.002", "0", "0.003"))));
-  EXPECT_EQ(d.body.mass, 4.0);
+  EXPECT_EQ(Body(d).mass, 4.0);
   EXPECT_NEAR((d.cg - Eigen::Vector3d(0.1, 0, 0.05)).norm(), 0.0, kTight);
   Eigen::Matrix3d expected;
   expected << 0.041, 0, -0.06,  //
       0, 0.172, 0,              //
       -0.06, 0, 0.153;
-  EXPECT_NEAR((d.body.inertia - expected).norm(), 0.0, kTight);
-  EXPECT_NEAR((d.rotors.at(0).config.position - Eigen::Vector3d(0, 0, -0.25)).norm(), 0.0, kTight);
+  EXPECT_NEAR((Body(d).inertia - expected).norm(), 0.0, kTight);
+  EXPECT_NEAR((Disk(d, 0).position - Eigen::Vector3d(0, 0, -0.25)).norm(), 0.0, kTight);
 }
 
 TEST_F(InertiaConvention, RotatedInertialOriginRotatesTheTensor) {
@@ -769,9 +835,9 @@ TEST_F(InertiaConvention, RotatedInertialOriginRotatesTheTensor) {
   expected << 1.25, -std::sqrt(3.0) / 4.0, 0,  //
       -std::sqrt(3.0) / 4.0, 1.75, 0,          //
       0, 0, 2.5;
-  EXPECT_NEAR((d.body.inertia - expected).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((Body(d).inertia - expected).norm(), 0.0, 1e-14);
   const Eigen::Vector3d axis(std::sqrt(3.0) / 2.0, 0.5, 0.0);
-  EXPECT_NEAR((d.body.inertia * axis - axis).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((Body(d).inertia * axis - axis).norm(), 0.0, 1e-14);
 }
 
 TEST_F(InertiaConvention, PayloadOnARotatedFixedJointIsLumpedAboutTheCompositeCg) {
@@ -788,12 +854,12 @@ TEST_F(InertiaConvention, PayloadOnARotatedFixedJointIsLumpedAboutTheCompositeCg
       WithBody(Inertial("0 0 0", "0 0 0", "1", "0.01", "0", "0", "0.01", "0", "0.01"),
                Link("payload", "0 0 0.2", "1.5707963267948966 0 0",
                     Inertial("0 0.1 0", "0 0 0", "1", "0.02", "0", "0", "0.03", "0", "0.04"))));
-  EXPECT_EQ(d.body.mass, 2.0);
+  EXPECT_EQ(Body(d).mass, 2.0);
   EXPECT_NEAR((d.cg - Eigen::Vector3d(0, 0, 0.15)).norm(), 0.0, kTight);
   EXPECT_NEAR(
-      (d.body.inertia - Eigen::Matrix3d(Eigen::Vector3d(0.075, 0.095, 0.04).asDiagonal())).norm(),
+      (Body(d).inertia - Eigen::Matrix3d(Eigen::Vector3d(0.075, 0.095, 0.04).asDiagonal())).norm(),
       0.0, kTight);
-  EXPECT_NEAR((d.rotors.at(0).config.position - Eigen::Vector3d(0.1, 0, -0.35)).norm(), 0.0,
+  EXPECT_NEAR((Disk(d, 0).position - Eigen::Vector3d(0.1, 0, -0.35)).norm(), 0.0,
               kTight);
 }
 
@@ -812,14 +878,14 @@ TEST_F(InertiaConvention, RotorLinkMassMovesTheCgAndHubsAreMeasuredFromIt) {
                   Inertial("0 0 0", "0 0 0", "0.5", "0.001", "0", "0", "0.001", "0", "0.002") +
                   "  </link>\n");
   const AircraftDescription d = Parse(xml);
-  EXPECT_EQ(d.body.mass, 2.5);
+  EXPECT_EQ(Body(d).mass, 2.5);
   EXPECT_NEAR((d.cg - Eigen::Vector3d(0.02, 0, -0.04)).norm(), 0.0, kTight);
   Eigen::Matrix3d expected;
   expected << 0.057, 0, 0.008,  //
       0, 0.071, 0,              //
       0.008, 0, 0.086;
-  EXPECT_NEAR((d.body.inertia - expected).norm(), 0.0, kTight);
-  EXPECT_NEAR((d.rotors.at(0).config.position - Eigen::Vector3d(0.08, 0, -0.16)).norm(), 0.0,
+  EXPECT_NEAR((Body(d).inertia - expected).norm(), 0.0, kTight);
+  EXPECT_NEAR((Disk(d, 0).position - Eigen::Vector3d(0.08, 0, -0.16)).norm(), 0.0,
               kTight);
 }
 
@@ -834,7 +900,7 @@ TEST_F(FluFiles, RotorLinkWithZeroRpyThrustsUpOnTheStand) {
   std::string xml = Replace(kBase, "frame=\"FRD\"", "frame=\"FLU\"");
   xml = Replace(xml, "xyz=\"0.1 0 -0.2\"", "xyz=\"0.1 0.05 0.2\"");
   const AircraftDescription d = Parse(xml);
-  const DiskRotorConfig& r = d.rotors.at(0).config;
+  const DiskRotorConfig& r = Disk(d, 0);
   EXPECT_EQ(r.orientation, Eigen::Matrix3d(Eigen::Matrix3d::Identity()));  // M I M, exact
   EXPECT_EQ(-r.orientation.col(2), Eigen::Vector3d(0, 0, -1));
   EXPECT_EQ(r.position, Eigen::Vector3d(0.1, -0.05, -0.2));  // sign flips only
@@ -868,16 +934,16 @@ TEST_F(FluFiles, FluAndFrdFilesOfTheSameAircraftGiveTheSameDescription) {
   const AircraftDescription flu = ParseAircraftFile((kData / "tilted_quad_flu.urdf").string());
   EXPECT_EQ(frd.frame, "FRD");
   EXPECT_EQ(flu.frame, "FLU");
-  EXPECT_NEAR(frd.body.mass, 1.5, kTight);  // 1.3 + 0.1 + 4 · 0.025
-  EXPECT_NEAR(flu.body.mass, frd.body.mass, kTight);
+  EXPECT_NEAR(Body(frd).mass, 1.5, kTight);  // 1.3 + 0.1 + 4 · 0.025
+  EXPECT_NEAR(Body(flu).mass, Body(frd).mass, kTight);
   EXPECT_NEAR((flu.cg - frd.cg).norm(), 0.0, kTight);
   EXPECT_GT(frd.cg.x(), 0.005);  // the forward payload moves the CG forward (≈ 7 mm)
-  EXPECT_NEAR((flu.body.inertia - frd.body.inertia).norm(), 0.0, kTight);
-  EXPECT_LT(frd.body.inertia(0, 2), 0.0);  // the base's ixz = −0.001 survives (FRD file)
-  ASSERT_EQ(flu.rotors.size(), 4u);
+  EXPECT_NEAR((Body(flu).inertia - Body(frd).inertia).norm(), 0.0, kTight);
+  EXPECT_LT(Body(frd).inertia(0, 2), 0.0);  // the base's ixz = −0.001 survives (FRD file)
+  ASSERT_EQ(flu.All<RotorElement>().size(), 4u);
   for (size_t k = 0; k < 4; ++k) {
-    const DiskRotorConfig& a = frd.rotors[k].config;
-    const DiskRotorConfig& b = flu.rotors[k].config;
+    const DiskRotorConfig& a = Disk(frd, k);
+    const DiskRotorConfig& b = Disk(flu, k);
     SCOPED_TRACE(a.name);
     EXPECT_NEAR((b.position - a.position).norm(), 0.0, kTight);
     EXPECT_NEAR((b.orientation - a.orientation).norm(), 0.0, kTight);
@@ -932,7 +998,7 @@ TEST_F(UnitsAtLoad, RotorParametersInNonSiUnits) {
     <colibri:param name="precone" value="0.05" unit="rad"/>
     <colibri:param name="omega_min" value="600" unit="deg/s"/>)");
   xml = Replace(xml, R"(value="600" unit="rad/s")", R"(value="6000" unit="rpm")");
-  const DiskRotorConfig r = Parse(xml).rotors.at(0).config;
+  const DiskRotorConfig r = Disk(Parse(xml), 0);
   EXPECT_NEAR(r.radius, 0.127, kTight);  // 5 in × 0.0254 m/in
   EXPECT_NEAR(r.chord, 0.02, kTight);    // 2 cm
   // 0.3 and −0.2 rad written in degrees to 17 digits (× 180/π).
@@ -950,22 +1016,28 @@ TEST_F(UnitsAtLoad, FlapStiffnessInFootPoundsAndMixerEffectorsInRpm) {
       Replace(kMixed, R"(<colibri:rotor name="upper" link="upper_link" sense="ccw">)",
               R"(<colibri:rotor name="upper" link="upper_link" sense="ccw" flap="hinged">
     <colibri:param name="flap_inertia" value="0.01" unit="lb*ft^2"/>
-    <colibri:param name="flap_stiffness" value="0.5" unit="ft*lbf/rad"/>)");
+    <colibri:param name="flap_stiffness" value="0.5" unit="ft*lbf/rad"/>
+    <colibri:param name="rotor_inertia" value="0.001" unit="kg*m^2"/>)");
+  // (rotor_inertia: the aircraft is built for its mixer, and a hinged rotor's
+  // must hold its blades' 2 x 4.214e-4 kg m².)
   xml = Replace(
       xml, R"(name="upper.omega" unit="rad/s" bias="600" min="100" max="1000" gains="100 50")",
       R"(name="upper.omega" unit="rpm" bias="6000" min="1200" max="9000" gains="600 300")");
   const AircraftDescription d = Parse(xml);
-  const DiskRotorConfig& r = d.rotors.at(0).config;
+  const DiskRotorConfig& r = Disk(d, 0);
   EXPECT_NEAR(r.flap_inertia, 0.01 * kLb * kFt * kFt, kTight);   // 4.214e-4 kg m²
   EXPECT_NEAR(r.flap_stiffness, 0.5 * kFt * kLb * kG0, kTight);  // 0.6779 N m/rad
-  // Effector row in rpm: bias, limits and gains all × π/30 (rad/s per rpm).
-  EXPECT_NEAR(d.mixer.bias[0], 200.0 * kPi, kTight * 1000);             // 6000 rpm
-  EXPECT_NEAR(d.mixer.effectors[0].lower, 40.0 * kPi, kTight * 200);    // 1200 rpm
-  EXPECT_NEAR(d.mixer.effectors[0].upper, 300.0 * kPi, kTight * 1000);  // 9000 rpm
-  EXPECT_NEAR(d.mixer.k(0, 0), 20.0 * kPi, kTight * 100);               // 600 rpm per unit
-  EXPECT_NEAR(d.mixer.k(0, 1), 10.0 * kPi, kTight * 100);
-  EXPECT_EQ(d.mixer.effectors[0].unit, "rad/s");  // stored in SI
-  EXPECT_EQ(d.mixer.bias[1], 600.0);              // the other row, unitless = SI
+  // Effector row in rpm: bias, limits and gains all × π/30 (rad/s per rpm), in
+  // SI on the built mixer.
+  const auto ac = BuildAircraft(d);
+  const MixerConfig& mixer = OnlyBlock<Mixer>(*ac).config();
+  EXPECT_NEAR(mixer.bias[0], 200.0 * kPi, kTight * 1000);             // 6000 rpm
+  EXPECT_NEAR(mixer.effectors[0].lower, 40.0 * kPi, kTight * 200);    // 1200 rpm
+  EXPECT_NEAR(mixer.effectors[0].upper, 300.0 * kPi, kTight * 1000);  // 9000 rpm
+  EXPECT_NEAR(mixer.k(0, 0), 20.0 * kPi, kTight * 100);               // 600 rpm per unit
+  EXPECT_NEAR(mixer.k(0, 1), 10.0 * kPi, kTight * 100);
+  EXPECT_EQ(mixer.effectors[0].unit, "rad/s");  // stored in SI
+  EXPECT_EQ(mixer.bias[1], 600.0);              // the other row, unitless = SI
 }
 
 TEST_F(UnitsAtLoad, WrongUnitForTheQuantityNamesTheAcceptedUnits) {
@@ -991,7 +1063,7 @@ TEST_F(UnitsAtLoad, WrongUnitOnAMixerEffector) {
       Replace(kMixed, R"(name="lower.omega" unit="rad/s")", R"(name="lower.omega" unit="deg")");
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "name=\"lower.omega\"");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(),
                             "<colibri:effector name='lower.omega'>", "unit 'deg'",
                             "rad/s, rpm, deg/s, Hz");
 }
@@ -1013,7 +1085,7 @@ TEST_F(UnitsAtLoad, SquaredSpeedEffectorTakesRadiansSquaredPerSecondSquared) {
                 R"(name="lower.omega_squared" unit="rpm")");
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "name=\"lower.omega_squared\"");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(),
                             "<colibri:effector name='lower.omega_squared'>", "rad^2/s^2");
 }
 
@@ -1097,7 +1169,8 @@ TEST_F(Validation, UnknownColibriElementUnderRobot) {
   const std::string at = At(path, xml, "<colibri:engine");
   COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
                             "<colibri:engine name='e1'>", "unknown colibri element",
-                            "colibri:aircraft, colibri:rotor, colibri:coaxial, colibri:propulsion, colibri:mixer, colibri:sas");
+                            "(accepted under <robot>: colibri:aircraft, colibri:coaxial, colibri:rotor, "
+                            "colibri:mixer, colibri:sas, colibri:propulsion)");
 }
 
 TEST_F(Validation, UnknownChildElement) {
@@ -1138,7 +1211,9 @@ TEST_F(Validation, UnknownAttribute) {
   const std::string at = At(path, xml, "<colibri:rotor");
   COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
                             "<colibri:rotor name='r1'>", "unknown attribute 'direction'",
-                            "accepted: name, link, sense, model, flap, small_angle, airfoil, tip_loss, inflow, file");
+                            // the rotor's model (disk, the default) decides the rest: the
+                            // blade model's airfoil and tip_loss are not accepted here
+                            "(accepted: name, link, sense, model, inflow, file, flap, small_angle)");
 }
 
 TEST_F(Validation, UnknownAttributeOnAnElementThatTakesNone) {
@@ -1209,9 +1284,10 @@ TEST_F(Validation, UnknownParameter) {
   COLIBRI_EXPECT_THROW_WITH(
       ParseAircraftFile(path), ConfigError, at.c_str(), "<colibri:param name='radii'>",
       "unknown parameter 'radii'", "<colibri:rotor name='r1'>",
-      "accepted: blades, radius, chord, twist, root_cutout, lift_slope, drag0, drag2, "
-      "rotor_inertia, theta0, theta1c, theta1s, flap_inertia, flap_stiffness, precone, omega_min, "
-      "radial_points, azimuth_points");
+      // the parameters every rotor model shares, then the disk model's own
+      "(accepted: blades, radius, root_cutout, rotor_inertia, theta0, theta1c, theta1s, omega_min, "
+      "radial_points, chord, twist, lift_slope, drag0, drag2, flap_inertia, flap_stiffness, "
+      "precone, azimuth_points)");
 }
 
 TEST_F(Validation, UnknownEnvironmentParameter) {
@@ -1505,7 +1581,7 @@ TEST_F(Validation, EffectorLimitsInTheWrongOrder) {
               "name=\"lower.omega\" unit=\"rad/s\" bias=\"600\" min=\"1000\" max=\"100\"");
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "name=\"lower.omega\"");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(),
                             "<colibri:effector name='lower.omega'>",
                             "min must be smaller than max");
 }
@@ -1514,7 +1590,7 @@ TEST_F(Validation, EffectorThatDrivesNoBlock) {
   const std::string xml = Replace(kMixed, "name=\"lower.omega\"", "name=\"lower.speed\"");
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "name=\"lower.speed\"");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(),
                             "<colibri:effector name='lower.speed'>", "drives no block",
                             "effectors the blocks read: lower.omega, upper.omega");
 }
@@ -1534,7 +1610,7 @@ TEST_F(Validation, RotorEffectorThatNoMixerRowDrives) {
                                   "");
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "<colibri:mixer");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(),
                             "<colibri:mixer name='mixer'>",
                             "no <colibri:effector> drives 'lower.omega'");
 }
@@ -1543,7 +1619,7 @@ TEST_F(Validation, NoMixerAlthoughRotorsReadEffectors) {
   std::string xml = kMixed.substr(0, kMixed.find("  <colibri:mixer")) + "</robot>\n";
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "<colibri:rotor name=\"upper\"");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(),
                             "<colibri:rotor name='upper'>", "reads the effector 'upper.omega'",
                             "no <colibri:mixer>", "constant");
 }
@@ -1606,7 +1682,7 @@ TEST_F(Validation, SasInputThatIsNotAMixerInput) {
   const std::string xml = Replace(kMixed, "input=\"ped\"", "input=\"yaw\"");
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "input=\"yaw\"");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(), "<colibri:gains>",
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(), "<colibri:gains>",
                             "input 'yaw' is not a mixer input (col, ped)");
 }
 
@@ -1615,7 +1691,7 @@ TEST_F(Validation, SasWithoutMixer) {
       Replace(kBase, "</robot>", "  <colibri:sas feedback=\"body.p\"/>\n</robot>");
   const std::string path = Write("a.urdf", xml);
   const std::string at = At(path, xml, "<colibri:sas");
-  COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(), "<colibri:sas>",
+  COLIBRI_EXPECT_THROW_WITH(LoadAircraft(path), ConfigError, at.c_str(), "<colibri:sas>",
                             "needs a <colibri:mixer>");
 }
 
@@ -1681,7 +1757,7 @@ TEST_F(Validation, ComponentRootTakesOnlyTheSharedAttributes) {
   const std::string at = At(comp_path, comp, "<colibri:rotor");
   COLIBRI_EXPECT_THROW_WITH(ParseAircraftFile(path), ConfigError, at.c_str(), "<colibri:rotor>",
                             "unknown attribute 'link'",
-                            "accepted: sense, model, flap, small_angle");
+                            "(accepted: sense, model, inflow, flap, small_angle)");
 }
 
 // Errors found by the blocks when the description is built carry the location
@@ -1708,7 +1784,7 @@ TEST_F(BuildErrors, HingedRotorOnATestStandReadsNoBodyAccelerations) {
     <colibri:param name="rotor_inertia" value="2e-5" unit="kg*m^2"/>)");
   const std::string path = Write("a.urdf", xml);
   const colibri::AircraftDescription d = ParseAircraftFile(path);
-  ASSERT_TRUE(d.body.clamped);
+  ASSERT_TRUE(Body(d).clamped);
   auto ac = colibri::BuildAircraft(d);
   const colibri::Block* rotor = ac->FindBlock("r1");
   ASSERT_NE(rotor, nullptr);
@@ -1754,8 +1830,8 @@ std::string Sectioned(const std::string& extra = "") {
 TEST_F(GoodFiles, SectionedBladeInSiAndInTheBlock) {
   const std::string xml = Sectioned();
   const AircraftDescription d = Parse(xml);
-  ASSERT_EQ(d.rotors.size(), 1u);
-  const std::vector<BladeSection>& s = d.rotors[0].blades.sections;
+  ASSERT_EQ(d.All<RotorElement>().size(), 1u);
+  const std::vector<BladeSection>& s = Blades(d, 0).sections;
   ASSERT_EQ(s.size(), 3u);
   // The literals above: 3 cm, 10°, t/c 0.2; SI chord and radian twist; the
   // defaults twist 0 and thickness 0.12 (docs/aircraft-format.md).
@@ -1798,15 +1874,15 @@ TEST_F(ComponentFiles, SectionsComeFromTheComponentUnlessTheInstanceHasThem) {
       Replace(kBase, "sense=\"ccw\">", "sense=\"ccw\" file=\"comp/blade.xml\">"),
       "    <colibri:param name=\"chord\" value=\"0.02\" unit=\"m\"/>\n", "");
   const AircraftDescription a = Parse(base);
-  ASSERT_EQ(a.rotors[0].blades.sections.size(), 2u);
-  EXPECT_EQ(a.rotors[0].blades.sections[1].chord, 0.02);
+  ASSERT_EQ(Blades(a, 0).sections.size(), 2u);
+  EXPECT_EQ(Blades(a, 0).sections[1].chord, 0.02);
   const AircraftDescription b = Parse(Replace(
       base, "    <colibri:speed", "    <colibri:section r=\"0\" chord=\"0.05\"/>\n"
                                   "    <colibri:section r=\"0.5\" chord=\"0.04\"/>\n"
                                   "    <colibri:section r=\"1\" chord=\"0.01\"/>\n"
                                   "    <colibri:speed"));
-  ASSERT_EQ(b.rotors[0].blades.sections.size(), 3u);
-  EXPECT_EQ(b.rotors[0].blades.sections[0].chord, 0.05);
+  ASSERT_EQ(Blades(b, 0).sections.size(), 3u);
+  EXPECT_EQ(Blades(b, 0).sections[0].chord, 0.05);
   // The component's chord law may not be mixed with the instance's chord.
   const std::string mixed = Replace(base, "    <colibri:speed",
                                     "    <colibri:param name=\"tip_chord\" value=\"0.01\"/>\n"
@@ -1829,7 +1905,8 @@ TEST_F(Validation, SectionErrorsAreLocated) {
       // A section on a disk rotor.
       {Replace(Sectioned("    <colibri:param name=\"chord\" value=\"0.02\"/>\n"),
                " model=\"blades\"", ""),
-       s0, {"applies to model=\"blades\" only"}},
+       s0, {"unknown element <colibri:section> inside <colibri:rotor>",
+            "(accepted: colibri:param, colibri:speed, colibri:controls)"}},
       // Linear-blade parameters with sections.
       {Sectioned("    <colibri:param name=\"chord\" value=\"0.02\"/>\n"),
        "name=\"chord\" value=\"0.02\"/>", {"parameter 'chord' does not apply to a sectioned blade"}},
@@ -1860,7 +1937,7 @@ TEST_F(Validation, SectionErrorsAreLocated) {
       {Replace(Sectioned(), "thickness=\"0.2\"", "thickness=\"1.5\""), s0,
        {"thickness must be in (0, 1)"}},
       {Replace(Sectioned(), "chord=\"0.025\"", "chord=\"wide\""), s1,
-       {"chord 'wide' is not a finite number"}},
+       {"attribute 'chord' 'wide' is not a finite number"}},
       {Replace(Sectioned(), s1, s1 + " sweep=\"0\""), s1,
        {"unknown attribute 'sweep'", "accepted: r, chord, unit, twist, twist_unit, thickness"}},
       {Replace(Sectioned(), "chord=\"0.025\" twist=\"0.1\"/>", "twist=\"0.1\"/>"), s1,
@@ -1892,9 +1969,12 @@ const std::string kPair = "<colibri:coaxial upper=\"upper\" lower=\"lower\"/>\n 
 
 TEST_F(Coaxial, GoodFileMixesTheModelsAndPairsThem) {
   const AircraftDescription d = ParseAircraftFile((kData / "coaxial.urdf").string());
-  ASSERT_EQ(d.rotors.size(), 2u);
-  const DiskRotorConfig& up = d.rotors[0].config;
-  const DiskRotorConfig& lo = d.rotors[1].config;
+  ASSERT_EQ(d.All<RotorElement>().size(), 2u);
+  // A disk rotor above a blade-element one: the pairing is in the fields they share.
+  const RotorConfig& up = RotorAt(d, 0).shared();
+  const RotorConfig& lo = RotorAt(d, 1).shared();
+  EXPECT_EQ(RotorAt(d, 0).model, "disk");
+  EXPECT_EQ(RotorAt(d, 1).model, "blades");
   EXPECT_EQ(up.inflow.model, InflowModel::kPittPeters);
   EXPECT_EQ(lo.inflow.model, InflowModel::kUniform);
   EXPECT_EQ(up.inflow.coaxial.partner, "lower");
@@ -1930,9 +2010,9 @@ TEST_F(Coaxial, SpacingDefaultsToTheHubDistanceAlongTheShaft) {
   // Hubs 0.1 m apart along the shaft, R = 0.127 m: s = 0.1/0.127 (rounding of
   // the joint positions' difference, 1e-15).
   const double s = 0.1 / 0.127;
-  EXPECT_NEAR(d.rotors[0].config.inflow.coaxial.spacing, s, 1e-14);
-  EXPECT_NEAR(d.rotors[1].config.inflow.coaxial.spacing, s, 1e-14);
-  EXPECT_EQ(d.rotors[0].config.inflow.coaxial.coefficient, -1.0);  // default: from the spacing
+  EXPECT_NEAR(Disk(d, 0).inflow.coaxial.spacing, s, 1e-14);
+  EXPECT_NEAR(Disk(d, 1).inflow.coaxial.spacing, s, 1e-14);
+  EXPECT_EQ(Disk(d, 0).inflow.coaxial.coefficient, -1.0);  // default: from the spacing
   const auto ac = BuildAircraft(d);
   const auto* up = dynamic_cast<const DiskRotor*>(ac->FindBlock("upper"));
   const auto* lo = dynamic_cast<const DiskRotor*>(ac->FindBlock("lower"));
@@ -1950,12 +2030,12 @@ TEST_F(Coaxial, InflowAttributeOnTheInstanceOrItsComponentFile) {
   Write("comp/blade.xml",
         Replace(kComponent, "<colibri:rotor model", "<colibri:rotor inflow=\"pitt_peters\" model"));
   const std::string inst = Replace(kBase, "sense=\"ccw\">", "sense=\"ccw\" file=\"comp/blade.xml\">");
-  EXPECT_EQ(Parse(inst).rotors[0].config.inflow.model, InflowModel::kPittPeters);
+  EXPECT_EQ(Disk(Parse(inst), 0).inflow.model, InflowModel::kPittPeters);
   // The instance's attribute wins.
-  EXPECT_EQ(Parse(Replace(inst, "file=", "inflow=\"uniform\" file=")).rotors[0].config.inflow.model,
+  EXPECT_EQ(Disk(Parse(Replace(inst, "file=", "inflow=\"uniform\" file=")), 0).inflow.model,
             InflowModel::kUniform);
   // Default: uniform.
-  EXPECT_EQ(Parse(kBase).rotors[0].config.inflow.model, InflowModel::kUniform);
+  EXPECT_EQ(Disk(Parse(kBase), 0).inflow.model, InflowModel::kUniform);
   // model="blades" takes it too, and the built block has the Pitt–Peters states.
   const std::string blades =
       Replace(kBase, "sense=\"ccw\">", "sense=\"ccw\" model=\"blades\" inflow=\"pitt_peters\">");
@@ -2242,26 +2322,32 @@ TEST_F(FormatReference, FullExampleParses) {
   Write("components/prop_10in.xml", Slurp(kExample.parent_path() / "components" / "prop_10in.xml"));
   const AircraftDescription d = Parse(xml, "quadrotor.urdf");
   const AircraftDescription ex = ParseAircraftFile(kExample.string());
-  EXPECT_EQ(d.body.mass, ex.body.mass);
-  EXPECT_EQ(d.body.inertia, ex.body.inertia);
-  EXPECT_EQ(d.body.drag_area, ex.body.drag_area);
-  ASSERT_EQ(d.rotors.size(), ex.rotors.size());
-  for (size_t k = 0; k < d.rotors.size(); ++k) {
-    EXPECT_EQ(d.rotors[k].config.name, ex.rotors[k].config.name);
-    EXPECT_EQ(d.rotors[k].config.position, ex.rotors[k].config.position);
-    EXPECT_EQ(d.rotors[k].config.sense, ex.rotors[k].config.sense);
-    EXPECT_EQ(d.rotors[k].config.radius, ex.rotors[k].config.radius);
-    EXPECT_EQ(d.rotors[k].config.speed.omega, ex.rotors[k].config.speed.omega);
+  EXPECT_EQ(Body(d).mass, Body(ex).mass);
+  EXPECT_EQ(Body(d).inertia, Body(ex).inertia);
+  EXPECT_EQ(Body(d).drag_area, Body(ex).drag_area);
+  ASSERT_EQ(d.All<RotorElement>().size(), ex.All<RotorElement>().size());
+  for (size_t k = 0; k < d.All<RotorElement>().size(); ++k) {
+    EXPECT_EQ(Disk(d, k).name, Disk(ex, k).name);
+    EXPECT_EQ(Disk(d, k).position, Disk(ex, k).position);
+    EXPECT_EQ(Disk(d, k).sense, Disk(ex, k).sense);
+    EXPECT_EQ(Disk(d, k).radius, Disk(ex, k).radius);
+    EXPECT_EQ(Disk(d, k).speed.omega, Disk(ex, k).speed.omega);
   }
-  ASSERT_EQ(d.mixer.k.rows(), ex.mixer.k.rows());
-  ASSERT_EQ(d.mixer.k.cols(), ex.mixer.k.cols());
-  EXPECT_EQ(d.mixer.k, ex.mixer.k);
-  EXPECT_EQ(d.mixer.bias, ex.mixer.bias);
-  EXPECT_EQ(d.mixer.signals, ex.mixer.signals);
-  ASSERT_EQ(d.sas.gains.rows(), ex.sas.gains.rows());
-  ASSERT_EQ(d.sas.gains.cols(), ex.sas.gains.cols());
-  EXPECT_EQ(d.sas.gains, ex.sas.gains);
-  EXPECT_EQ(d.sas.feedback, ex.sas.feedback);
+  // The mixer and the SAS, made at the build.
+  const auto dac = BuildAircraft(d), exac = BuildAircraft(ex);
+  const MixerConfig& dm = OnlyBlock<Mixer>(*dac).config();
+  const MixerConfig& em = OnlyBlock<Mixer>(*exac).config();
+  const SasConfig& ds = OnlyBlock<Sas>(*dac).config();
+  const SasConfig& es = OnlyBlock<Sas>(*exac).config();
+  ASSERT_EQ(dm.k.rows(), em.k.rows());
+  ASSERT_EQ(dm.k.cols(), em.k.cols());
+  EXPECT_EQ(dm.k, em.k);
+  EXPECT_EQ(dm.bias, em.bias);
+  EXPECT_EQ(dm.signals, em.signals);
+  ASSERT_EQ(ds.gains.rows(), es.gains.rows());
+  ASSERT_EQ(ds.gains.cols(), es.gains.cols());
+  EXPECT_EQ(ds.gains, es.gains);
+  EXPECT_EQ(ds.feedback, es.feedback);
 }
 
 TEST_F(FormatReference, EveryDocumentedNameIsUsedByAGoodFile) {
@@ -2303,7 +2389,7 @@ TEST(ParseConcurrently, FourThreadsParseTheExample) {
   std::vector<std::thread> threads;
   for (int k = 0; k < 4; ++k)
     threads.emplace_back([&, k] {
-      for (int n = 0; n < 20; ++n) mass[k] = colibri::ParseAircraftFile(file).body.mass;
+      for (int n = 0; n < 20; ++n) mass[k] = colibri::Body(colibri::ParseAircraftFile(file)).mass;
     });
   for (auto& t : threads) t.join();
   for (double m : mass) EXPECT_EQ(m, 1.5);  // examples/quadrotor/quadrotor.urdf base_link mass

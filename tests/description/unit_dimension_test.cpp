@@ -39,6 +39,7 @@ TEST(UnitDimension, DeclaredUnitsMapToTheirDimension) {
       {"kg*m^2", Dimension::kInertia, 1.0},
       {"kg m^2", Dimension::kInertia, 1.0},  // a space separates factors like '*'
       {"rad^2/s^2", Dimension::kSquaredAngularVelocity, 1.0},
+      {"W", Dimension::kPower, 1.0},
       {"kW", Dimension::kPower, 1000.0},
       {"A*h", Dimension::kCharge, 3600.0},   // 1 A for 3600 s
       {"mA*h", Dimension::kCharge, 3.6},     // 1e-3 A for 3600 s
@@ -55,7 +56,9 @@ TEST(UnitDimension, DeclaredUnitsMapToTheirDimension) {
 TEST(UnitDimension, UnitsWithoutADimensionTableAreNotMapped) {
   Dimension d = Dimension::kNone;
   double f = 0.0;
-  for (const char* u : {"N", "N m", "W", "rad^2/s^2", "furlongs"})
+  // (W and rad^2/s^2 have a table now, kPower and kSquaredAngularVelocity:
+  // they are among the mapped units above.)
+  for (const char* u : {"N", "N m", "furlongs"})
     EXPECT_FALSE(colibri::UnitDimension(u, &d, &f)) << u;
 }
 

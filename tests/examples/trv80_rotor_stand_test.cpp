@@ -17,6 +17,7 @@
 #include <string>
 
 #include "colibri/colibri.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 #include "support/hover_bemt.hpp"
 
 namespace {

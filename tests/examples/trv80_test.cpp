@@ -22,10 +22,12 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "colibri/colibri.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 #include "support/hover_bemt.hpp"
 #include "support/revolution_mean.hpp"
 
@@ -82,6 +84,13 @@ const colibri::BladeElementRotor& BladeRotor(const colibri::Aircraft& ac, int k)
   const auto* r = dynamic_cast<const colibri::BladeElementRotor*>(ac.FindBlock(Rotor(k)));
   if (r == nullptr) throw std::runtime_error(Rotor(k) + " is not a BladeElementRotor");
   return *r;
+}
+
+// The description's rigid body (its mass and inertia about the CG, read from the URDF).
+const colibri::RigidBodyConfig& Body(const colibri::AircraftDescription& d) {
+  const auto bodies = d.All<colibri::RigidBodyElement>();
+  if (bodies.size() != 1) throw std::runtime_error("the description has no single rigid body");
+  return bodies[0]->config;
 }
 
 int Row(const colibri::LinearModel& lm, const std::string& n) {
@@ -165,8 +174,8 @@ Eigen::Matrix3d BladesTimeMean(const colibri::AircraftDescription& d, double* ma
   const double iz = mb * kE * kR * kE * kR + 2 * kE * kR * sb + ib;
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
   *mass = 0.0;
-  for (const auto& rd : d.rotors) {
-    const Eigen::Vector3d p = rd.config.position;
+  for (const colibri::RotorElement* rd : d.All<colibri::RotorElement>()) {
+    const Eigen::Vector3d p = rd->shared().position;
     sum += Eigen::Vector3d(iz, iz, 2 * iz).asDiagonal();
     sum += 2 * mb * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
     *mass += 2 * mb;
@@ -184,18 +193,26 @@ TEST(Trv80Description, BladeAndDiskFilesDifferOnlyInTheRotorModel) {
   const colibri::AircraftDescription d = colibri::ParseAircraftFile(kDiskUrdf);
   double blade_mass = 0.0;
   const Eigen::Matrix3d blades = BladesTimeMean(b, &blade_mass);
-  EXPECT_NEAR(b.body.mass + blade_mass, d.body.mass, 1e-12);
-  EXPECT_LT((b.body.inertia + blades - d.body.inertia).cwiseAbs().maxCoeff(), 2e-5);
-  ASSERT_EQ(d.rotors.size(), 8u);
+  EXPECT_NEAR(Body(b).mass + blade_mass, Body(d).mass, 1e-12);
+  EXPECT_LT((Body(b).inertia + blades - Body(d).inertia).cwiseAbs().maxCoeff(), 2e-5);
+  const auto br = b.All<colibri::RotorElement>(), dr = d.All<colibri::RotorElement>();
+  const auto bb = b.All<colibri::BladeElementRotorElement>();
+  const auto dd = d.All<colibri::DiskRotorElement>();
+  ASSERT_EQ(dr.size(), 8u);
+  ASSERT_EQ(br.size(), 8u);
+  ASSERT_EQ(bb.size(), 8u);  // every rotor of the blade file is model="blades"
+  ASSERT_EQ(dd.size(), 8u);  // every rotor of the disk file is model="disk"
   for (size_t k = 0; k < 8; ++k) {
-    EXPECT_EQ(b.rotors[k].model, "blades");
-    EXPECT_EQ(d.rotors[k].model, "disk");
-    EXPECT_TRUE(b.rotors[k].config.position == d.rotors[k].config.position);
-    EXPECT_EQ(b.rotors[k].config.rotor_inertia, d.rotors[k].config.rotor_inertia);
-    EXPECT_EQ(b.rotors[k].config.theta0, d.rotors[k].config.theta0);
-    EXPECT_EQ(b.rotors[k].config.drag2, d.rotors[k].config.drag2);
-    EXPECT_EQ(b.rotors[k].config.inflow.model, d.rotors[k].config.inflow.model);
-    EXPECT_EQ(b.rotors[k].config.inflow.coaxial.partner, d.rotors[k].config.inflow.coaxial.partner);
+    EXPECT_EQ(br[k]->model, "blades");
+    EXPECT_EQ(dr[k]->model, "disk");
+    const colibri::RotorConfig& bs = br[k]->shared();
+    const colibri::RotorConfig& ds = dr[k]->shared();
+    EXPECT_TRUE(bs.position == ds.position);
+    EXPECT_EQ(bs.rotor_inertia, ds.rotor_inertia);
+    EXPECT_EQ(bs.theta0, ds.theta0);
+    EXPECT_EQ(bb[k]->config.drag2, dd[k]->config.drag2);
+    EXPECT_EQ(bs.inflow.model, ds.inflow.model);
+    EXPECT_EQ(bs.inflow.coaxial.partner, ds.inflow.coaxial.partner);
   }
 }
 
@@ -206,7 +223,7 @@ TEST(Trv80Description, InertiaIsTheDocumentedMassBreakdown) {
   // it; rounding of the inputs only.
   double blade_mass = 0.0;
   const Eigen::Matrix3d blades = BladesTimeMean(d, &blade_mass);
-  EXPECT_NEAR(d.body.mass + blade_mass, kMass, 1e-12);
+  EXPECT_NEAR(Body(d).mass + blade_mass, kMass, 1e-12);
   // README.md's breakdown, recomputed here from its parts about the CG (which
   // is at the origin by symmetry):
   // fuselage box 19.99 kg, 0.60 x 0.40 x 0.30 m: I = m/12 (b^2 + c^2), ...
@@ -234,18 +251,18 @@ TEST(Trv80Description, InertiaIsTheDocumentedMassBreakdown) {
                                               mm * (3 * rm * rm + hm * hm) / 12 + ihub / 2,
                                               0.5 * mm * rm * rm + ihub)
                                   .asDiagonal();
-  for (const auto& rd : d.rotors) {
-    const Eigen::Vector3d p = rd.config.position;
+  for (const colibri::RotorElement* rd : d.All<colibri::RotorElement>()) {
+    const Eigen::Vector3d p = rd->shared().position;
     expected += own + 0.67 * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
   }
   // The URDF writes each part's elements to 5-6 significant digits (e.g.
   // 0.41646 for 0.416458): at most 5e-6 kg m^2 per element and part, 13 parts.
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      EXPECT_NEAR(d.body.inertia(i, j), expected(i, j), 7e-5) << "element " << i << j;
+      EXPECT_NEAR(Body(d).inertia(i, j), expected(i, j), 7e-5) << "element " << i << j;
   // README.md states the aircraft's inertia, blades included as their time
   // mean: diag(1.509, 3.600, 4.798) kg m^2 (to its 4 digits).
-  const Eigen::Matrix3d total = d.body.inertia + blades;
+  const Eigen::Matrix3d total = Body(d).inertia + blades;
   EXPECT_NEAR(total(0, 0), 1.509, 5e-4);
   EXPECT_NEAR(total(1, 1), 3.600, 5e-4);
   EXPECT_NEAR(total(2, 2), 4.798, 5e-4);
@@ -290,7 +307,8 @@ TEST(Trv80Description, BladeIsAPlausibleHinglessBladeAndOwnershipIsConsistent) {
   // its central hinge, the stiffness that gives the same nu at 418 rad/s:
   // K = (nu^2 - 1) I_beta Omega^2 = 94.9, written 95 (nu differs by 5e-4).
   const colibri::AircraftDescription dd = colibri::ParseAircraftFile(kDiskUrdf);
-  const colibri::DiskRotorConfig& dr = dd.rotors.front().config;
+  ASSERT_FALSE(dd.All<colibri::DiskRotorElement>().empty());
+  const colibri::DiskRotorConfig& dr = dd.All<colibri::DiskRotorElement>().front()->config;
   EXPECT_NEAR(dr.flap_inertia, ib, 1e-7);
   EXPECT_NEAR(std::sqrt(1.0 + dr.flap_stiffness / (dr.flap_inertia * 418.0 * 418.0)), nu, 1e-3);
 }
@@ -856,7 +874,8 @@ TEST_F(Trv80Hover, RotorModesAreTheBladeFlapEquation) {
   // it (and its copies + n i Omega).
   {
     colibri::AircraftDescription d = colibri::ParseAircraftFile(kUrdf);
-    for (auto& r : d.rotors) r.config.inflow.model = colibri::InflowModel::kUniform;
+    for (colibri::RotorElement* r : d.All<colibri::RotorElement>())
+      r->shared().inflow.model = colibri::InflowModel::kUniform;
     const auto ac = colibri::BuildAircraft(d);
     const colibri::TrimResult t = colibri::Trim(*ac, colibri::TrimSpec{});
     colibri::LinearizeOptions lo;
@@ -1003,12 +1022,13 @@ TEST(Trv80CentralHinge, BladeModelWithTheDiskHingeHasTheDiskBodyModes) {
   // the comparison is made at H = 1 below, where the blade model carries
   // what the disk does (first-harmonic flapping, the inflow's mean).
   colibri::AircraftDescription d = colibri::ParseAircraftFile(kUrdf);
-  for (auto& r : d.rotors) {
-    r.blades.hinge_offset = 0.0;
-    r.blades.blade_mass = 0.040;
-    r.blades.flap_moment = 0.040 * 0.9 * kR / 2;
-    r.config.flap_inertia = 0.0012325;  // BuildAircraft takes I_beta from the shared fields
-    r.config.flap_stiffness = 95.0;
+  ASSERT_EQ(d.All<colibri::BladeElementRotorElement>().size(), 8u);
+  for (colibri::BladeElementRotorElement* r : d.All<colibri::BladeElementRotorElement>()) {
+    r->config.hinge_offset = 0.0;
+    r->config.blade_mass = 0.040;
+    r->config.flap_moment = 0.040 * 0.9 * kR / 2;
+    r->config.flap_inertia = 0.0012325;
+    r->config.flap_stiffness = 95.0;
   }
   const auto ac = colibri::BuildAircraft(d);
   // H = 1: the blade model's content restricted to the disk model's — first-

@@ -17,8 +17,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
+#include "colibri/components/mixer.hpp"
+#include "colibri/components/propulsion_model.hpp"
+#include "colibri/core/aircraft.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/description/aircraft_description.hpp"
 #include "colibri/plugin/plugin_loader.hpp"
@@ -116,15 +121,22 @@ std::string Mixer(const std::string& effector_attributes) {
          effector_attributes + "/>\n  </colibri:mixer>";
 }
 
-const colibri::EffectorSpec* Effector(const colibri::AircraftDescription& d, const std::string& n) {
-  for (const auto& e : d.mixer.effectors)
+// The built mixer's configuration (effectors in SI, K, bias: made at the build).
+const colibri::MixerConfig& MixerOf(const colibri::Aircraft& ac) {
+  const colibri::Block* b = ac.FindBlock("mixer");
+  if (b == nullptr) throw std::runtime_error("the aircraft has no block 'mixer'");
+  return dynamic_cast<const colibri::Mixer&>(*b).config();
+}
+
+const colibri::EffectorSpec* Effector(const colibri::Aircraft& ac, const std::string& n) {
+  for (const auto& e : MixerOf(ac).effectors)
     if (e.name == n) return &e;
   return nullptr;
 }
 
-const colibri::InputSpec* Input(const colibri::AircraftDescription& d, const std::string& n) {
-  for (const auto& i : d.inputs)
-    if (i.name == n) return &i;
+const colibri::InputSpec* Input(const colibri::Aircraft& ac, const std::string& n) {
+  for (int i = 0; i < ac.num_inputs(); ++i)
+    if (ac.input(i).name == n) return &ac.input(i);
   return nullptr;
 }
 
@@ -173,28 +185,31 @@ TEST(PropulsionInput, ThrottleEffectorWithDimensionlessUnitIsAccepted) {
                                                  "min=\"0.05\" max=\"0.95\" gains=\"0.4\"")));
   colibri::AircraftDescription d;
   ASSERT_NO_THROW(d = colibri::ParseAircraftFile(path));
-  const colibri::EffectorSpec* e = Effector(d, "motor1.throttle");
+  ASSERT_EQ(d.All<colibri::PropulsionElement>().size(), 1u);
+  EXPECT_EQ(d.All<colibri::PropulsionElement>()[0]->config.input,
+            "motor1.throttle");  // the declared default name
+  std::unique_ptr<colibri::Aircraft> ac;
+  ASSERT_NO_THROW(ac = colibri::BuildAircraft(d));
+  const colibri::EffectorSpec* e = Effector(*ac, "motor1.throttle");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->unit, "-");    // not "V"
   EXPECT_EQ(e->lower, 0.05);  // as written: dimensionless, no conversion
   EXPECT_EQ(e->upper, 0.95);
-  EXPECT_EQ(d.mixer.k(0, 0), 0.4);
-  EXPECT_EQ(d.propulsion.at(0).config.input, "motor1.throttle");  // the declared default name
+  EXPECT_EQ(MixerOf(*ac).k(0, 0), 0.4);
   // The aircraft's mixer state for the throttle is dimensionless too.
-  const auto ac = colibri::BuildAircraft(d);
   EXPECT_EQ(ac->state(ac->StateIndex("motor1.throttle")).unit, "-");
   // An empty unit is the SI unit of the dimension: accepted likewise.
   const std::string bare = WriteStand(
       "accepted_bare", StandXml(kThrottleMotor, Mixer("name=\"motor1.throttle\" bias=\"0.5\" "
                                                       "gains=\"0.4\"")));
-  EXPECT_NO_THROW(colibri::ParseAircraftFile(bare));
+  EXPECT_NO_THROW(colibri::LoadAircraft(bare));
 }
 
 TEST(PropulsionInput, ThrottleEffectorInVoltsIsRefusedNamingTheModelsDimension) {
   const std::string path = WriteStand(
       "volts", StandXml(kThrottleMotor, Mixer("name=\"motor1.throttle\" unit=\"V\" bias=\"11\" "
                                               "gains=\"5\"")));
-  COLIBRI_EXPECT_THROW_WITH(colibri::ParseAircraftFile(path), ConfigError, path.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(colibri::LoadAircraft(path), ConfigError, path.c_str(),
                             "<colibri:effector name='motor1.throttle'>",
                             "unit 'V' is not a unit of this effector",
                             "the propulsion model 'test_throttle_motor' of 'motor1'",
@@ -206,7 +221,7 @@ TEST(PropulsionInput, EffectorLimitsOutsideTheDeclaredRangeAreRefused) {
   const std::string high = WriteStand(
       "high", StandXml(kThrottleMotor, Mixer("name=\"motor1.throttle\" unit=\"-\" bias=\"0.5\" "
                                              "min=\"0\" max=\"1.5\" gains=\"0.4\"")));
-  COLIBRI_EXPECT_THROW_WITH(colibri::ParseAircraftFile(high), ConfigError, high.c_str(),
+  COLIBRI_EXPECT_THROW_WITH(colibri::LoadAircraft(high), ConfigError, high.c_str(),
                             "<colibri:effector name='motor1.throttle'>",
                             "effector 'motor1.throttle' can command 1.5 (its max)",
                             "the propulsion model 'test_throttle_motor' of 'motor1'",
@@ -215,7 +230,7 @@ TEST(PropulsionInput, EffectorLimitsOutsideTheDeclaredRangeAreRefused) {
   const std::string low = WriteStand(
       "low", StandXml(kThrottleMotor, Mixer("name=\"motor1.throttle\" unit=\"-\" bias=\"0.5\" "
                                             "min=\"-0.1\" max=\"1\" gains=\"0.4\"")));
-  COLIBRI_EXPECT_THROW_WITH(colibri::ParseAircraftFile(low), ConfigError,
+  COLIBRI_EXPECT_THROW_WITH(colibri::LoadAircraft(low), ConfigError,
                             "effector 'motor1.throttle' can command -0.1 (its min)",
                             "throttle [-] in [0, 1]");
 }
@@ -224,8 +239,8 @@ TEST(PropulsionInput, EffectorLimitsLeftOutAreTheDeclaredRange) {
   const std::string path = WriteStand(
       "default_limits", StandXml(kThrottleMotor, Mixer("name=\"motor1.throttle\" unit=\"-\" "
                                                        "bias=\"0.5\" gains=\"0.4\"")));
-  const colibri::AircraftDescription d = colibri::ParseAircraftFile(path);
-  const colibri::EffectorSpec* e = Effector(d, "motor1.throttle");
+  const auto ac = colibri::LoadAircraft(path);
+  const colibri::EffectorSpec* e = Effector(*ac, "motor1.throttle");
   ASSERT_NE(e, nullptr);
   // ThrottleInput()'s [0, 1]: the mixer saturates the command there.
   EXPECT_EQ(e->lower, 0.0);
@@ -234,9 +249,11 @@ TEST(PropulsionInput, EffectorLimitsLeftOutAreTheDeclaredRange) {
   const std::string half = WriteStand(
       "half_limits", StandXml(kThrottleMotor, Mixer("name=\"motor1.throttle\" unit=\"-\" "
                                                     "bias=\"0.5\" max=\"0.8\" gains=\"0.4\"")));
-  const colibri::AircraftDescription h = colibri::ParseAircraftFile(half);
-  EXPECT_EQ(Effector(h, "motor1.throttle")->lower, 0.0);
-  EXPECT_EQ(Effector(h, "motor1.throttle")->upper, 0.8);
+  const auto h = colibri::LoadAircraft(half);
+  const colibri::EffectorSpec* he = Effector(*h, "motor1.throttle");
+  ASSERT_NE(he, nullptr);
+  EXPECT_EQ(he->lower, 0.0);
+  EXPECT_EQ(he->upper, 0.8);
 }
 
 TEST(PropulsionInput, CurrentInputTakesCurrentUnitsAndItsRange) {
@@ -244,25 +261,25 @@ TEST(PropulsionInput, CurrentInputTakesCurrentUnitsAndItsRange) {
   const std::string path = WriteStand(
       "current", StandXml(kCurrentMotor, Mixer("name=\"motor1.current_command\" unit=\"mA\" "
                                                "bias=\"1000\" max=\"50000\" gains=\"500\"")));
-  const colibri::AircraftDescription d = colibri::ParseAircraftFile(path);
-  const colibri::EffectorSpec* e = Effector(d, "motor1.current_command");
+  const auto ac = colibri::LoadAircraft(path);
+  const colibri::EffectorSpec* e = Effector(*ac, "motor1.current_command");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->unit, "A");
-  EXPECT_NEAR(d.mixer.k(0, 0), 0.5, 1e-15);  // 500 mA, conversion rounding only
-  EXPECT_NEAR(d.mixer.bias[0], 1.0, 1e-15);  // 1000 mA
+  EXPECT_NEAR(MixerOf(*ac).k(0, 0), 0.5, 1e-15);  // 500 mA, conversion rounding only
+  EXPECT_NEAR(MixerOf(*ac).bias[0], 1.0, 1e-15);  // 1000 mA
   EXPECT_NEAR(e->upper, 50.0, 1e-12);        // 50000 mA
   EXPECT_EQ(e->lower, 0.0);                  // CurrentInput(0, 60)'s lower end
   // Volts refused, naming the dimension; 70 A beyond the declared 60 A refused.
   const std::string volts = WriteStand(
       "current_volts", StandXml(kCurrentMotor, Mixer("name=\"motor1.current_command\" unit=\"V\" "
                                                      "bias=\"1\" gains=\"1\"")));
-  COLIBRI_EXPECT_THROW_WITH(colibri::ParseAircraftFile(volts), ConfigError,
+  COLIBRI_EXPECT_THROW_WITH(colibri::LoadAircraft(volts), ConfigError,
                             "unit 'V' is not a unit of this effector", "declared in A",
                             "(accepted: A, mA)");
   const std::string over = WriteStand(
       "current_over", StandXml(kCurrentMotor, Mixer("name=\"motor1.current_command\" unit=\"A\" "
                                                     "bias=\"1\" max=\"70\" gains=\"1\"")));
-  COLIBRI_EXPECT_THROW_WITH(colibri::ParseAircraftFile(over), ConfigError,
+  COLIBRI_EXPECT_THROW_WITH(colibri::LoadAircraft(over), ConfigError,
                             "effector 'motor1.current_command' can command 70 A (its max)",
                             "current_command [A] in [0, 60]");
 }
@@ -278,11 +295,11 @@ TEST(PropulsionInput, VoltageModelsKeepTheirVolts) {
                                    Mixer("name=\"motor1.voltage\" unit=\"mV\" bias=\"14000\" "
                                          "gains=\"1000\""));
   const std::string path = WriteStand("volts_ok", xml);
-  const colibri::AircraftDescription d = colibri::ParseAircraftFile(path);
-  const colibri::EffectorSpec* e = Effector(d, "motor1.voltage");
+  const auto ac = colibri::LoadAircraft(path);
+  const colibri::EffectorSpec* e = Effector(*ac, "motor1.voltage");
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->unit, "V");
-  EXPECT_NEAR(d.mixer.bias[0], 14.0, 1e-12);  // 14000 mV
+  EXPECT_NEAR(MixerOf(*ac).bias[0], 14.0, 1e-12);  // 14000 mV
   EXPECT_EQ(e->lower, -std::numeric_limits<double>::infinity());
   EXPECT_EQ(e->upper, std::numeric_limits<double>::infinity());
 }
@@ -301,7 +318,7 @@ TEST(PropulsionInput, OneSignalReadAsTwoDimensionsIsRefused) {
   </colibri:propulsion>)",
                                    "", 2);
   const std::string path = WriteStand("two_dimensions", xml);
-  COLIBRI_EXPECT_THROW_WITH(colibri::ParseAircraftFile(path), ConfigError,
+  COLIBRI_EXPECT_THROW_WITH(colibri::LoadAircraft(path), ConfigError,
                             "<colibri:propulsion name='motor2'>", "input 'shared'",
                             "'test_throttle_motor' of 'motor1' as throttle [-] in [0, 1]",
                             "'malpica_dc_motor' of 'motor2' as voltage [V], any value",
@@ -313,11 +330,11 @@ TEST(PropulsionInput, OneSignalReadAsTwoDimensionsIsRefused) {
 TEST(PropulsionInput, UnmixedThrottleIsADimensionlessAircraftInputAndTrims) {
   const std::string path = WriteStand("trim", StandXml(kThrottleMotor));
   const colibri::AircraftDescription d = colibri::ParseAircraftFile(path);
-  const colibri::InputSpec* in = Input(d, "motor1.throttle");
+  const auto ac = colibri::BuildAircraft(d);
+  const colibri::InputSpec* in = Input(*ac, "motor1.throttle");
   ASSERT_NE(in, nullptr);
   EXPECT_EQ(in->unit, "-");
   ExpectContains(in->description, {"test_throttle_motor", "throttle [-] in [0, 1]"});
-  const auto ac = colibri::BuildAircraft(d);
   EXPECT_EQ(ac->input(ac->InputIndex("motor1.throttle")).unit, "-");
 
   colibri::TrimSpec spec;

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "colibri/colibri.hpp"
+#include "colibri/components/blade_element_rotor.hpp"
 
 namespace colibri {
 namespace {

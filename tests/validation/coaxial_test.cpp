@@ -160,8 +160,8 @@ PairPoint TrimPair(const colibri::Aircraft& ac, double ct, Balance b,
 std::unique_ptr<colibri::Aircraft> PairStand(double upper_coefficient = -1.0) {
   colibri::AircraftDescription d = PairFile();
   if (upper_coefficient >= 0.0)
-    for (colibri::RotorDescription& r : d.rotors)
-      if (r.config.inflow.coaxial.upper) r.config.inflow.coaxial.coefficient = upper_coefficient;
+    for (colibri::RotorElement* r : d.All<colibri::RotorElement>())
+      if (r->shared().inflow.coaxial.upper) r->shared().inflow.coaxial.coefficient = upper_coefficient;
   return colibri::BuildAircraft(d);
 }
 

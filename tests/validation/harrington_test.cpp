@@ -143,15 +143,15 @@ enum class Variant { kTable, kReportTheory };
 std::unique_ptr<colibri::Aircraft> Stand(Variant v) {
   colibri::AircraftDescription d = colibri::ParseAircraftFile(kData + "harrington_rotor1.urdf");
   if (v == Variant::kReportTheory) {
-    colibri::RotorDescription& r = d.rotors.at(0);
-    r.blades.airfoil = AirfoilModel::kLinear;
-    r.blades.table.reset();
-    r.blades.tip_loss = TipLossModel::kFactor;
-    r.blades.tip_loss_factor = 0.97;    // the report's B
-    r.blades.induced_power_factor = 1.0;
-    r.config.lift_slope = 5.73;         // the report's c_l = 5.73 α
-    r.config.drag0 = Delta0ReportTheory();
-    r.config.drag2 = 0.4;               // Bailey, NACA Rep. 716 (NACA 0012)
+    colibri::BladeElementRotorConfig& r = d.All<colibri::BladeElementRotorElement>().at(0)->config;
+    r.airfoil = AirfoilModel::kLinear;
+    r.table.reset();
+    r.tip_loss = TipLossModel::kFactor;
+    r.tip_loss_factor = 0.97;    // the report's B
+    r.induced_power_factor = 1.0;
+    r.lift_slope = 5.73;         // the report's c_l = 5.73 α
+    r.drag0 = Delta0ReportTheory();
+    r.drag2 = 0.4;               // Bailey, NACA Rep. 716 (NACA 0012)
   }
   return colibri::BuildAircraft(d);
 }
