@@ -21,6 +21,8 @@ add_library(colibri
   io/results.cpp
   io/mat_files.cpp
   core/units.cpp
+  registry/element_reader.cpp
+  registry/component_registry.cpp
   description/urdf_reader.cpp
   description/parse_aircraft.cpp
   components/propulsion_model.cpp

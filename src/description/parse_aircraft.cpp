@@ -20,9 +20,6 @@
 
 namespace colibri {
 
-std::string SourceLocation::ToString() const {
-  return file + ":" + std::to_string(line) + ": <" + element + ">";
-}
 
 namespace {
 BladeElementRotorConfig BladeRotorConfig(const DiskRotorConfig& r, BladeElementRotorConfig b);

@@ -19,19 +19,11 @@
 #include "colibri/components/sas.hpp"
 #include "colibri/core/aircraft.hpp"
 #include "colibri/plugin/plugin_loader.hpp"
+#include "colibri/registry/component.hpp"
 #include "colibri/components/propulsion_model.hpp"
 #include "colibri/solvers/trim.hpp"
 
 namespace colibri {
-
-/// Where something was declared.
-struct SourceLocation {
-  std::string file;
-  int line = 0;
-  std::string element;  ///< e.g. "colibri:rotor name='rotor1'"
-  /// "file:line: <element>"
-  std::string ToString() const;
-};
 
 struct RotorDescription {
   /// The fields every rotor model shares (name, pose, sense, speed, pitch,
