@@ -34,6 +34,7 @@ Mixer::Mixer(MixerConfig config) : Block(config.name), config_(std::move(config)
     s.lower = e.lower;
     s.upper = e.upper;
     s.description = "effector command";
+    s.effector = true;  // promoted to an input by a linearization with effector inputs
     DeclareState(s);
   }
   for (const auto& sig : c.signals) DeclareRef(sig);
@@ -64,6 +65,11 @@ Sas::Sas(SasConfig config) : Block(config.name), config_(std::move(config)) {
   }
   for (const auto& in : c.inputs) DeclareRef(in);
   for (const auto& y : c.feedback) DeclareRef(y);
+  // The trim solves with the feedback off and stores the references from its
+  // solution; a bare-airframe linear model switches the feedback off.
+  BlockFacts& facts = mutable_facts();
+  facts.engage_param = EngageParam();
+  for (const auto& y : c.feedback) facts.trim_references.emplace_back(y, ReferenceParam(y));
 }
 
 COLIBRI_DEFINE_AUTODIFF_BLOCK(Sas)

@@ -42,7 +42,18 @@ PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string mod
   s.residual_scale = 1.0;  // set by the model (a torque scale) if it likes
   s.description = "rotor speed (propulsion state)";
   omega_ = DeclareState(s);
-  input_ref_ = DeclareRef(input_);
+  // The input is a command: a mixer effector drives it, or else it is an
+  // input of the aircraft (a trim sets it); the description checks the
+  // effector's unit and limits against this declaration.
+  CommandSpec cmd;
+  cmd.signal = input_;
+  cmd.dimension = config_.input_dimension;
+  cmd.min = config_.input_min;
+  cmd.max = config_.input_max;
+  cmd.input_if_unmixed = true;
+  cmd.reader = "the propulsion model '" + model_ + "' of '" + name() + "'";
+  cmd.declared = config_.input_declared;
+  input_ref_ = DeclareCommand(cmd);
   torque_ref_ =
       DeclareRef(config_.load_torque.empty() ? config_.rotor + ".torque" : config_.load_torque);
   drive_inertia_param_ = DeclareParam({DriveInertiaName(), "kg m^2", drive.reflected,
@@ -52,6 +63,8 @@ PropulsionModel::PropulsionModel(const PropulsionConfig& config, std::string mod
                     "drive angular momentum per unit rotor speed, s J r (read by the rotor)"});
   for (const auto& sp : specs_)
     DeclareParam({name() + "." + sp.name, SiUnit(sp.dimension), Param(sp.name), sp.description});
+  // The result writers list a drive by these (trim.json "motors").
+  mutable_facts().drive = DriveFacts{config_.rotor, OmegaName()};
 }
 
 int PropulsionModel::ParamSlot(const char* n) const {

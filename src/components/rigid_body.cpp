@@ -60,6 +60,11 @@ RigidBody::RigidBody(RigidBodyConfig config) : Block(config.name), config_(std::
   DeclareOutput({n + ".ay", "m/s^2", "specific force along y_B"});
   DeclareOutput({n + ".az", "m/s^2", "specific force along z_B"});
   DeclareOutput({n + ".altitude", "m", "altitude h = datum − z_d"});
+  // What the trim, the result writers and `colibri info` ask of the airframe:
+  // its 6-DoF states are the aircraft's, and its lumped mass is in the weight.
+  BlockFacts& facts = mutable_facts();
+  facts.airframe = true;
+  facts.carried_mass = config_.mass;
 }
 
 COLIBRI_DEFINE_AUTODIFF_BLOCK(RigidBody)
