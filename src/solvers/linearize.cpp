@@ -9,8 +9,6 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
-#include "colibri/components/mixer.hpp"
-#include "colibri/components/sas.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/solvers/periodic.hpp"
 
@@ -116,18 +114,20 @@ LinearModel LinearizeImpl(const Sys& sys, const Aircraft& ac, const OperatingPoi
   }
   auto differential = [&](int i) { return sys.is_differential(i) && !quasi[i]; };
 
-  // Effector states promoted to inputs (their defining mixer rows removed).
+  // Effector states (StateSpec::effector, a mixer's) promoted to inputs, their
+  // defining rows removed.
   std::vector<char> promoted(n, 0);
   std::vector<int> eff;
   if (options.inputs == LinearizeOptions::Inputs::kEffectors) {
-    for (int b = 0; b < ac.num_blocks(); ++b)
-      if (dynamic_cast<const Mixer*>(&ac.block(b)))
-        for (int i = 0; i < ac.block(b).num_states(); ++i) {
-          const int si = SysIndex(sys, ac.state_offset(b) + i);
-          promoted[si] = 1;
-          eff.push_back(si);
-        }
-    if (eff.empty()) throw ConfigError("Linearize: effector inputs asked for, but no mixer exists");
+    for (int i = 0; i < ac.num_states(); ++i)
+      if (ac.state(i).effector) {
+        const int si = SysIndex(sys, i);
+        promoted[si] = 1;
+        eff.push_back(si);
+      }
+    if (eff.empty())
+      throw ConfigError("Linearize: effector inputs asked for, but no block declares effector "
+                        "states (no mixer exists)");
   }
   std::vector<int> d, z, rows;
   for (int i = 0; i < n; ++i) {
@@ -308,10 +308,11 @@ LinearModel Linearize(const Aircraft& ac, const OperatingPoint& op_in,
                       const LinearizeOptions& options) {
   if (!ac.finalized()) throw ConfigError("Linearize: the aircraft is not finalized");
   OperatingPoint op = op_in;
+  // Bare airframe: every block's feedback switched off (BlockFacts::engage_param).
   if (options.bare_airframe)
     for (int b = 0; b < ac.num_blocks(); ++b)
-      if (const auto* sas = dynamic_cast<const Sas*>(&ac.block(b)))
-        op.p[ac.ParamIndex(sas->EngageParam())] = 0.0;
+      if (const std::string& param = ac.block(b).facts().engage_param; !param.empty())
+        op.p[ac.ParamIndex(param)] = 0.0;
   if (!ac.periodic()) {
     LinearModel lm = LinearizeImpl(ac, ac, op, options);
     lm.op = op;

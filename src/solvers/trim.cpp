@@ -11,7 +11,6 @@
 
 #include <ceres/ceres.h>
 
-#include "colibri/components/sas.hpp"
 #include "colibri/core/errors.hpp"
 #include "colibri/solvers/periodic.hpp"
 #include "internal/trim_structure.hpp"
@@ -581,17 +580,15 @@ std::string Describe(const Sys& ac, const TrimSpec& spec, const OperatingPoint& 
   return os.str();
 }
 
-// SAS references from the trim point; `Sys` names the states of `op`.
+// The trim references every block declares (BlockFacts::trim_references, a
+// SAS's y_ref) from the trim point; `Sys` names the states of `op`.
 template <class Sys>
 void StoreSas(const Aircraft& ac, const Sys& sys, OperatingPoint* op) {
-  for (int b = 0; b < ac.num_blocks(); ++b) {
-    const auto* sas = dynamic_cast<const Sas*>(&ac.block(b));
-    if (!sas) continue;
-    for (const auto& y : sas->config().feedback) {
-      const int i = sys.FindState(y);
-      if (i >= 0) op->p[ac.ParamIndex(sas->ReferenceParam(y))] = op->x[i];
+  for (int b = 0; b < ac.num_blocks(); ++b)
+    for (const auto& [state, param] : ac.block(b).facts().trim_references) {
+      const int i = sys.FindState(state);
+      if (i >= 0) op->p[ac.ParamIndex(param)] = op->x[i];
     }
-  }
 }
 
 template <class Sys>
@@ -639,16 +636,18 @@ TrimResult TrimImpl(const Sys& sys, const Aircraft& ac, const TrimSpec& spec,
                     const OperatingPoint& start, bool user_guess) {
   const auto t0 = std::chrono::steady_clock::now();
   Problem<Sys> p = Setup(sys, spec, start, user_guess);
-  // The trim is solved with every SAS term zero (SPEC §4): disengage each SAS
-  // while solving, then store its references from the solution and restore the
+  // The trim is solved with every feedback term zero (SPEC §4): switch off
+  // each block's feedback (BlockFacts::engage_param, a SAS's engage) while
+  // solving, then store its references from the solution and restore the
   // engagement, so that the feedback term is zero at the trim point.
   std::vector<std::pair<int, double>> engage;
-  for (int b = 0; b < ac.num_blocks(); ++b)
-    if (const auto* sas = dynamic_cast<const Sas*>(&ac.block(b))) {
-      const int i = ac.ParamIndex(sas->EngageParam());
-      engage.emplace_back(i, p.base.p[i]);
-      p.base.p[i] = 0.0;
-    }
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    const std::string& param = ac.block(b).facts().engage_param;
+    if (param.empty()) continue;
+    const int i = ac.ParamIndex(param);
+    engage.emplace_back(i, p.base.p[i]);
+    p.base.p[i] = 0.0;
+  }
   std::vector<double> y(p.num_unknowns());
   for (int k = 0; k < p.num_unknowns(); ++k) {
     const Unknown& u = p.unknowns[k];

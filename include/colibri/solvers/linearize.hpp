@@ -12,8 +12,9 @@
 ///     C = H_ẋd A + H_xd + H_z Z_x,   D = H_ẋd B + H_u + H_z Z_u.
 ///
 /// Inputs are the pilot inputs (through the SAS and mixer) or the effectors
-/// directly (the mixer's rows are removed and its effector states become the
-/// inputs). `bare_airframe` disengages every SAS.
+/// directly: the states a block declares with StateSpec::effector (a mixer's)
+/// become the inputs and their rows are removed. `bare_airframe` switches off
+/// every block's feedback (BlockFacts::engage_param, a SAS's `<sas>.engage`).
 
 #include <complex>
 #include <string>
@@ -30,7 +31,8 @@ struct LinearizeOptions {
   Inputs inputs = Inputs::kPilot;
   /// Output names: any state (differential or algebraic) or derived output.
   std::vector<std::string> outputs;
-  /// Disengage every SAS (the returned model's `op` then has `<sas>.engage` = 0).
+  /// Disengage every SAS, and every feedback a block declares with
+  /// BlockFacts::engage_param (the returned model's `op` then has it 0).
   bool bare_airframe = false;
   /// Neutral states to leave out of the model: states no derivative and no
   /// output depends on (a zero column of A and C), such as position, heading

@@ -98,7 +98,8 @@ TrimResult Trim(const Aircraft& aircraft, const TrimSpec& spec,
 std::string DescribeTrimProblem(const Aircraft& aircraft, const TrimSpec& spec);
 
 /// Stores the trim values of every SAS's fed-back states as its references
-/// (SPEC §4: y_ref is stored from the trim).
+/// (SPEC §4: y_ref is stored from the trim) — of every block's declared
+/// BlockFacts::trim_references, (state, parameter) pairs.
 void StoreSasReferences(const Aircraft& aircraft, OperatingPoint* op);
 
 }  // namespace colibri
