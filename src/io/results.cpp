@@ -10,19 +10,14 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
-#include "colibri/components/blade_element_rotor.hpp"
-#include "colibri/components/disk_rotor.hpp"
-#include "colibri/components/mixer.hpp"
-#include "colibri/components/rigid_body.hpp"
-#include "colibri/components/rotor.hpp"
-#include "colibri/components/sas.hpp"
+#include "colibri/core/block.hpp"
 #include "colibri/core/errors.hpp"
-#include "colibri/components/propulsion_model.hpp"
 #include "colibri/solvers/periodic.hpp"
 #include "colibri/version.hpp"
 
@@ -69,27 +64,6 @@ OrderedJson Rows(const Eigen::MatrixXd& m) {
     a.push_back(std::move(row));
   }
   return a;
-}
-
-// What trim.json needs to know about a rotor block beyond its states and
-// outputs: its radius, the body it reads (density at the body's altitude,
-// Rotor::HubMotion) and its coaxial partner.
-struct RotorGeometry {
-  double radius = std::numeric_limits<double>::quiet_NaN();
-  std::string body;
-  const CoaxialConfig* coaxial = nullptr;
-};
-
-bool GeometryOf(const Block& b, RotorGeometry* g) {
-  if (const auto* d = dynamic_cast<const DiskRotor*>(&b)) {
-    *g = {d->config().radius, d->config().body, &d->config().inflow.coaxial};
-    return true;
-  }
-  if (const auto* e = dynamic_cast<const BladeElementRotor*>(&b)) {
-    *g = {e->config().radius, e->config().body, &e->config().inflow.coaxial};
-    return true;
-  }
-  return false;
 }
 
 }  // namespace
@@ -153,23 +127,19 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
   for (int c : ac.clocks()) periodic[ac.state(c).name + " rate"] = Num(op.xdot[c]);
   j["periodic"] = std::move(periodic);
 
+  // Effectors: the states blocks declare as such (StateSpec::effector, a
+  // mixer's); mass: what every block carries (BlockFacts::carried_mass — the
+  // rigid body's lumped mass, an individual-blade rotor's blades).
   OrderedJson effectors = OrderedJson::object();
-  double mass = 0.0;
-  for (int b = 0; b < ac.num_blocks(); ++b) {
-    if (const auto* body = dynamic_cast<const RigidBody*>(&ac.block(b))) mass += body->config().mass;
-    // An individual-blade rotor owns its blades' mass (blade_element_rotor.hpp).
-    if (const auto* be = dynamic_cast<const BladeElementRotor*>(&ac.block(b)))
-      mass += be->config().num_blades * be->config().blade_mass;
-    if (!dynamic_cast<const Mixer*>(&ac.block(b))) continue;
-    for (int i = 0; i < ac.block(b).num_states(); ++i) {
-      const int s = ac.state_offset(b) + i;
-      effectors[ac.state(s).name] = Num(op.x[s]);
-    }
-  }
+  for (int i = 0; i < ac.num_states(); ++i)
+    if (ac.state(i).effector) effectors[ac.state(i).name] = Num(op.x[i]);
   j["effectors"] = std::move(effectors);
+  double mass = 0.0;
+  for (int b = 0; b < ac.num_blocks(); ++b) mass += ac.block(b).facts().carried_mass;
 
-  // Rotors: blocks of any model with thrust and torque states and the rotor
-  // outputs. Density and disk area from the models whose geometry is known.
+  // Rotors: the blocks that declare RotorFacts, of any model, with the rotor
+  // outputs (Rotor::DeclareRotorOutputs). Density at the altitude of the body
+  // the rotor reads (Rotor::HubMotion), disk area from its radius.
   struct RotorTotals {
     double thrust, power, density, area;
   };
@@ -177,24 +147,23 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
   OrderedJson rotors = OrderedJson::array();
   double shaft_power = 0.0;
   for (int b = 0; b < ac.num_blocks(); ++b) {
+    const std::optional<RotorFacts>& rf = ac.block(b).facts().rotor;
+    if (!rf) continue;
     const std::string& n = ac.block(b).name();
-    if (ac.FindState(n + ".thrust") < 0 || ac.FindOutput(n + ".ct_over_sigma") < 0) continue;
     auto out = [&](const char* k) { return y[ac.OutputIndex(n + "." + k)]; };
-    RotorGeometry g;
-    double rho = std::numeric_limits<double>::quiet_NaN(), area = rho;
-    if (GeometryOf(ac.block(b), &g)) {
-      area = kPi * g.radius * g.radius;
-      const int iz = ac.FindState(g.body + ".z");
-      if (iz >= 0) rho = ac.environment().Density(op.x[iz]);
-    }
-    const double thrust_mean = mean_state(ac.StateIndex(n + ".thrust"));
+    double rho = std::numeric_limits<double>::quiet_NaN();
+    const double area = rf->radius > 0.0 ? kPi * rf->radius * rf->radius : rho;
+    const int iz = ac.FindState(rf->body + ".z");
+    if (iz >= 0) rho = ac.environment().Density(op.x[iz]);
+    const int thrust = ac.StateIndex(rf->thrust_state);
+    const double thrust_mean = mean_state(thrust);
     const double power = out("power");
     OrderedJson r = OrderedJson::object();
     r["name"] = n;
     r["omega"] = Num(out("omega"));
     r["rpm"] = Num(out("rpm"));
-    r["thrust"] = Num(op.x[ac.StateIndex(n + ".thrust")]);
-    r["torque"] = Num(op.x[ac.StateIndex(n + ".torque")]);
+    r["thrust"] = Num(op.x[thrust]);
+    r["torque"] = Num(op.x[ac.StateIndex(rf->torque_state)]);
     r["power"] = Num(power);
     r["ct"] = Num(out("ct"));
     r["cp"] = Num(out("cp"));
@@ -212,11 +181,9 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
   // Coaxial pairs, upper rotor first (each rotor of a pair names the other).
   OrderedJson pairs = OrderedJson::array();
   for (int b = 0; b < ac.num_blocks(); ++b) {
-    RotorGeometry g;
-    if (!GeometryOf(ac.block(b), &g) || !g.coaxial || g.coaxial->partner.empty() ||
-        !g.coaxial->upper)
-      continue;
-    const auto up = by_name.find(ac.block(b).name()), lo = by_name.find(g.coaxial->partner);
+    const std::optional<RotorFacts>& rf = ac.block(b).facts().rotor;
+    if (!rf || rf->coaxial_partner.empty() || !rf->coaxial_upper) continue;
+    const auto up = by_name.find(ac.block(b).name()), lo = by_name.find(rf->coaxial_partner);
     if (up == by_name.end() || lo == by_name.end()) continue;
     const double thrust = up->second.thrust + lo->second.thrust;
     const double power = up->second.power + lo->second.power;
@@ -234,24 +201,31 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
   OrderedJson motors = OrderedJson::array();
   double electrical = 0.0;
   std::vector<std::string> with_electrical, without_electrical;
+  // Motors: the blocks that declare DriveFacts (a propulsion model, a plugin's).
   for (int b = 0; b < ac.num_blocks(); ++b) {
-    const auto* m = dynamic_cast<const PropulsionModel*>(&ac.block(b));
-    if (!m) continue;
+    const Block& m = ac.block(b);
+    const std::optional<DriveFacts>& drive = m.facts().drive;
+    if (!drive) continue;
     OrderedJson e = OrderedJson::object();
-    e["name"] = m->name();
-    e["model"] = m->type_name();
-    e["rotor"] = m->config().rotor;
-    e["omega"] = Num(op.x[ac.StateIndex(m->OmegaName())]);
+    e["name"] = m.name();
+    e["model"] = m.type_name();
+    e["rotor"] = drive->rotor;
+    e["omega"] = Num(op.x[ac.StateIndex(drive->speed_state)]);
+    // Its outputs by their names less the block's prefix (a name without the
+    // prefix is kept whole).
+    const std::string prefix = m.name() + ".";
     const int o = ac.output_offset(b);
-    for (int k = 0; k < m->num_outputs(); ++k)
-      e[m->outputs()[k].name.substr(m->name().size() + 1)] = Num(y[o + k]);
+    for (int k = 0; k < m.num_outputs(); ++k) {
+      const std::string& on = m.outputs()[k].name;
+      e[on.rfind(prefix, 0) == 0 ? on.substr(prefix.size()) : on] = Num(y[o + k]);
+    }
     motors.push_back(std::move(e));
-    const int pe = ac.FindOutput(m->name() + ".electrical_power");
+    const int pe = ac.FindOutput(prefix + "electrical_power");
     if (pe >= 0) {
       electrical += y[pe];
-      with_electrical.push_back(m->name());
+      with_electrical.push_back(m.name());
     } else {
-      without_electrical.push_back(m->name());
+      without_electrical.push_back(m.name());
     }
   }
   j["motors"] = std::move(motors);
@@ -426,9 +400,11 @@ class Reader {
   Json root_;
 };
 
+// A state of the airframe or of a rotor (BlockFacts::airframe, ::rotor): a
+// trim file must have it.
 bool IsBodyOrRotorState(const Aircraft& ac, int i) {
-  const Block& b = ac.block(ac.state_block(i));
-  return dynamic_cast<const RigidBody*>(&b) || dynamic_cast<const Rotor*>(&b);
+  const BlockFacts& f = ac.block(ac.state_block(i)).facts();
+  return f.airframe || f.rotor.has_value();
 }
 
 }  // namespace
@@ -522,18 +498,15 @@ TrimFile ReadTrimJson(const Aircraft& ac, const std::string& path, const TrimRea
     const int q = known(ac.FindParam(name), at, [&] { ac.ParamIndex(name); });
     op.p[q] = r.Number(value, at);
   }
-  // A SAS's references <sas>.ref.<state> hold the trim's states by design
-  // (StoreSasReferences): not worth naming as changed.
+  // Trim references (BlockFacts::trim_references, a SAS's <sas>.ref.<state>)
+  // hold the trim's states by design (StoreSasReferences): not worth naming
+  // as changed.
   std::vector<char> sas_reference(static_cast<size_t>(ac.num_params()), 0);
-  for (int b = 0; b < ac.num_blocks(); ++b) {
-    const auto* sas = dynamic_cast<const Sas*>(&ac.block(b));
-    if (!sas) continue;
-    for (int k = 0; k < sas->num_params(); ++k) {
-      const int q = ac.param_offset(b) + k;
-      if (ac.param(q).name.rfind(sas->name() + ".ref.", 0) == 0)
-        sas_reference[static_cast<size_t>(q)] = 1;
+  for (int b = 0; b < ac.num_blocks(); ++b)
+    for (const auto& reference : ac.block(b).facts().trim_references) {
+      const int q = ac.FindParam(reference.second);
+      if (q >= 0) sas_reference[static_cast<size_t>(q)] = 1;
     }
-  }
   for (int q = 0; q < ac.num_params(); ++q) {
     const std::string& n = ac.param(q).name;
     if (!params.contains(n)) r.Fail("/parameters/" + Token(n), "missing");
