@@ -1,9 +1,14 @@
 #include "commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "progress_line.hpp"
 #include "values.hpp"
@@ -80,11 +85,13 @@ colibri::TrimResult DoTrim(const colibri::Aircraft& ac, const colibri::AircraftD
     std::printf("  (individual-blade rotors: loads averaged over each rotor's revolution)\n");
   std::printf("  %-10s %12s %10s %12s %12s %12s %10s\n", "rotor", "omega[rad/s]", "rpm",
               "thrust[N]", "torque[N m]", "power[W]", "CT/sigma");
-  for (const auto& r : d.rotors) {
-    const std::string& n = r.config.name;
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    const std::optional<colibri::RotorFacts>& rf = ac.block(b).facts().rotor;
+    if (!rf) continue;  // the rotors: the blocks that declare RotorFacts
+    const std::string& n = ac.block(b).name();
     std::printf("  %-10s %12.4f %10.1f %12.5f %12.6f %12.3f %10.5f\n", n.c_str(),
                 y[ac.OutputIndex(n + ".omega")], y[ac.OutputIndex(n + ".rpm")],
-                t.op.x[ac.StateIndex(n + ".thrust")], t.op.x[ac.StateIndex(n + ".torque")],
+                t.op.x[ac.StateIndex(rf->thrust_state)], t.op.x[ac.StateIndex(rf->torque_state)],
                 y[ac.OutputIndex(n + ".power")], y[ac.OutputIndex(n + ".ct_over_sigma")]);
   }
   if (ac.FindState("body.phi") >= 0)
@@ -114,13 +121,48 @@ colibri::TrimResult DoTrim(const colibri::Aircraft& ac, const colibri::AircraftD
 
 // ---- info, linearize helpers -----------------------------------------------------
 
-// Whether some SAS of the aircraft is engaged at `op` (its engage parameter
-// non-zero): what a bare-airframe model removes.
+// Whether some SAS of the aircraft is engaged at `op` — some block's feedback
+// switch (BlockFacts::engage_param) non-zero: what a bare-airframe model removes.
 bool SasEngaged(const colibri::Aircraft& ac, const colibri::OperatingPoint& op) {
   for (int b = 0; b < ac.num_blocks(); ++b)
-    if (const auto* sas = dynamic_cast<const colibri::Sas*>(&ac.block(b)))
-      if (op.p[ac.ParamIndex(sas->EngageParam())] != 0.0) return true;
+    if (const std::string& param = ac.block(b).facts().engage_param; !param.empty())
+      if (op.p[ac.ParamIndex(param)] != 0.0) return true;
   return false;
+}
+
+// "mass ..." and, when blocks other than the airframe carry mass (an
+// individual-blade rotor's blades), where it is: the sum of what the blocks
+// declare (BlockFacts::carried_mass), as trim.json's "mass".
+void PrintMass(const colibri::AircraftDescription& d, const colibri::Aircraft& ac) {
+  struct Carried {
+    std::string note;    // what it is (BlockFacts::carried_mass_note)
+    double mass = 0.0;   // kg
+    std::string blocks;  // " rotor1 rotor2"
+  };
+  double total = 0.0, airframe = 0.0;
+  std::vector<Carried> others;  // by note, in the order of the blocks
+  for (int b = 0; b < ac.num_blocks(); ++b) {
+    const colibri::BlockFacts& f = ac.block(b).facts();
+    total += f.carried_mass;
+    if (f.airframe) {
+      airframe += f.carried_mass;
+      continue;
+    }
+    if (f.carried_mass == 0.0) continue;
+    auto it = std::find_if(others.begin(), others.end(),
+                           [&](const Carried& c) { return c.note == f.carried_mass_note; });
+    if (it == others.end()) it = others.insert(others.end(), Carried{f.carried_mass_note, 0.0, ""});
+    it->mass += f.carried_mass;
+    it->blocks += " " + ac.block(b).name();
+  }
+  std::printf("mass %.6g kg, CG in the base frame (%.6g, %.6g, %.6g) m\n", total, d.cg[0], d.cg[1],
+              d.cg[2]);
+  if (others.empty()) return;
+  std::printf("  of which %.6g kg in the URDF links (rigid body, its CG above)", airframe);
+  for (const Carried& c : others)
+    std::printf(", %.6g kg%s%s owned by%s", c.mass, c.note.empty() ? "" : " of ", c.note.c_str(),
+                c.blocks.c_str());
+  std::printf("\n");
 }
 
 // The options that shape a new trim have no effect when simulate starts from
@@ -155,22 +197,14 @@ int RunPlugins(const std::string& file) {
 int Info(Args& a, const colibri::AircraftDescription& d, const colibri::Aircraft& ac) {
   std::printf("aircraft '%s' from %s (frame %s, base link %s)\n", d.name.c_str(), d.file.c_str(),
               d.frame.c_str(), d.base_link.c_str());
-  double blades = 0.0;  // individual-blade rotors own their blades' mass
-  for (const auto& r : d.rotors)
-    if (r.model == "blades") blades += r.config.num_blades * r.blades.blade_mass;
-  std::printf("mass %.6g kg, CG in the base frame (%.6g, %.6g, %.6g) m\n", d.body.mass + blades,
-              d.cg[0], d.cg[1], d.cg[2]);
-  if (blades > 0.0)
-    std::printf("  of which %.6g kg in the URDF links (rigid body, its CG above) and %.6g kg of "
-                "blades owned by the individual-blade rotors\n",
-                d.body.mass, blades);
+  PrintMass(d, ac);
   std::printf("%s", DescribeEnvironment(ac.environment()).c_str());
   std::printf("%s", ac.Describe().c_str());
-  if (d.has_mixer) {
-    std::printf("effectors:");
-    for (const auto& e : d.mixer.effectors) std::printf(" %s [%s]", e.name.c_str(), e.unit.c_str());
-    std::printf("\n");
-  }
+  // The effectors: the states blocks declare as such (StateSpec::effector, a mixer's).
+  std::string effectors;
+  for (int i = 0; i < ac.num_states(); ++i)
+    if (ac.state(i).effector) effectors += " " + ac.state(i).name + " [" + ac.state(i).unit + "]";
+  if (!effectors.empty()) std::printf("effectors:%s\n", effectors.c_str());
   colibri::TrimSpec spec = a.trim;
   if (!a.condition_given) spec.condition = d.flight_condition;
   ResolveTargets(a, ac);
