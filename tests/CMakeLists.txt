@@ -33,10 +33,13 @@ endforeach()
 
 # Result files (JSON, MAT): extra libraries and the scipy/h5py round trip.
 add_subdirectory(io)
-# The command-line tests read the result files with the JSON library.
-if(TARGET cli_cli_test)
-  target_link_libraries(cli_cli_test PRIVATE nlohmann_json::nlohmann_json)
-endif()
+# The command-line tests and the block-facts test read the result files with
+# the JSON library.
+foreach(t cli_cli_test solvers_block_facts_test)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
+  endif()
+endforeach()
 
 # The installed package: install this build to a scratch prefix, then configure,
 # build and run examples/host_app against it, outside the build tree.
