@@ -9,7 +9,9 @@
 /// (`rotor3.omega`, `rotor3.omega_squared`, `motor3.voltage`, `rotor3.theta0`,
 /// `rotor3.theta1c`, `rotor3.theta1s`, ...), so the driven block reads it by
 /// name. Effector limits bound the trim unknowns (an effector at its limit is a
-/// failed trim) and saturate only in time marching.
+/// failed trim) and saturate only in time marching. The states are declared
+/// effectors (StateSpec::effector): a linearization with effector inputs
+/// promotes them to inputs, trim.json lists them.
 ///
 /// | owns (algebraic) | one state per effector                                  |
 /// | reads            | the pilot signals (inputs `lat lon col ped`, or SAS outputs) |

@@ -35,6 +35,10 @@
 /// 2500 RPM (`colibri trim ... --target rotor1.rpm=2500 --free motor1.Ke`).
 /// Read them in the residual with `in.p(ParamSlot("Ke"))`.
 ///
+/// The base class declares the block's DriveFacts (the rotor, `<name>.omega`:
+/// trim.json lists it among the motors) and its input as a command
+/// (CommandSpec from PropulsionConfig's input fields, input_if_unmixed).
+///
 /// Models are written against this class and loaded from shared-library
 /// plugins (colibri/plugin/register_plugin.hpp, docs/plugins.md) or linked in.
 

@@ -29,6 +29,10 @@
 /// (the twelve rows become algebraic, x − x₀ = 0) so a rotor and its drive can be
 /// trimmed and simulated on a hover stand.
 ///
+/// It declares itself the airframe (BlockFacts::airframe: a trim file must
+/// have its states) carrying its mass m (BlockFacts::carried_mass: in
+/// trim.json's weight).
+///
 /// | owns (12)  | body.u v w [m/s], p q r [rad/s], phi theta psi [rad], x y z [m] |
 /// | reads      | <source>.Fx Fy Fz Mx My Mz for each load source                  |
 /// | outputs    | airspeed, alpha, sideslip, climb_rate, ax ay az (specific force) |

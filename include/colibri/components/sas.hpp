@@ -9,7 +9,9 @@
 /// reads. y_ref are parameters `<sas>.ref.<state>`, stored from the trim (the
 /// trim itself is solved with the SAS term zero). `<sas>.engage` (1 on, 0 off)
 /// is a parameter: a bare-airframe linear model sets it to zero. Because a δ may
-/// drive rotor speed, the SAS closes a loop through Ω (report §3.2).
+/// drive rotor speed, the SAS closes a loop through Ω (report §3.2). The
+/// trim and the linearization find these by what the SAS declares
+/// (BlockFacts::engage_param, trim_references), not by its type.
 ///
 /// | owns (algebraic) | sas.<input> for each pilot input             |
 /// | params           | sas.engage, sas.ref.<state> for each fed-back state |
