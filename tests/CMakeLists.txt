@@ -33,8 +33,9 @@ endforeach()
 
 # Result files (JSON, MAT): extra libraries and the scipy/h5py round trip.
 add_subdirectory(io)
-# The command-line tests read the result files with the JSON library.
-foreach(t cli_cli_test registry_new_kind_test)
+# The command-line tests and the block-facts test read the result files with
+# the JSON library.
+foreach(t cli_cli_test solvers_block_facts_test registry_new_kind_test)
   if(TARGET ${t})
     target_link_libraries(${t} PRIVATE nlohmann_json::nlohmann_json)
   endif()
