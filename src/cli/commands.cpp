@@ -297,6 +297,10 @@ int Linearize(Args& a, const colibri::AircraftDescription& d, const colibri::Air
 
 int Run(Args& a) {
   if (a.command == "plugins") return RunPlugins(a.file);
+  if (a.command == "elements") {
+    std::fputs(colibri::DescribeBuiltInElements().c_str(), stdout);
+    return 0;
+  }
   colibri::AircraftDescription d = colibri::ParseAircraftFile(a.file);
   // Two plugins providing one model, in an order the user set: the one used.
   if (d.plugins)

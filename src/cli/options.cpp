@@ -399,12 +399,20 @@ void DefineCommands(CLI::App& app, Args& a) {
   plugins->footer(
       "docs/plugins.md describes where plugins are looked for (COLIBRI_PLUGIN_PATH among them).");
 
+  app.add_subcommand(
+      "elements",
+      "print every description element, attribute and parameter (Markdown)\n"
+      "Prints the reference of the description format from the component registry: each\n"
+      "element the built-in kinds read, its attributes, its parameters with SI unit, default\n"
+      "and rule, and its children (docs/elements.md is this output). Plugins' elements:\n"
+      "'colibri plugins'.");
+
   for (CLI::App* c : {trim, sim, lin, info}) c->footer(kUnitsFooter);
   // 'colibri help [COMMAND]' as well as 'colibri [COMMAND] --help' (not listed).
   app.add_subcommand("help", "")
       ->group("")
       ->add_option("COMMAND", a.help_topic)
-      ->check(CLI::IsMember({"trim", "simulate", "linearize", "info", "plugins"}));
+      ->check(CLI::IsMember({"trim", "simulate", "linearize", "info", "plugins", "elements"}));
 }
 
 std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& e) {

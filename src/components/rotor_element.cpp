@@ -71,8 +71,8 @@ void ReadRotorElement(const ElementReader& e, DescriptionContext& ctx, RotorConf
                       RotorElement* out) {
   r.name = e.Require("name");
   out->block_names = {r.name};
-  out->link = e.Require("link");
   const LinkFrame& frame = ctx.Link(e, "link");
+  out->link = e.Attr("link");
   const std::string sense = e.Attr("sense");
   if (sense.empty())
     e.Fail("missing required attribute 'sense' (accepted: ccw, cw; on the instance or in its "
@@ -198,8 +198,9 @@ ElementSpec CoaxialSpec() {
 
 std::unique_ptr<Component> ParseCoaxial(const ElementReader& e, DescriptionContext&) {
   auto c = std::make_unique<CoaxialElement>();
-  c->names[0] = e.Require("upper");
-  c->names[1] = e.Require("lower");
+  // Missing upper/lower are reported once the rotors are known (Resolve).
+  c->names[0] = e.Attr("upper");
+  c->names[1] = e.Attr("lower");
   c->line = e.line();
   const char* cname[2] = {"upper_coefficient", "lower_coefficient"};
   for (int k = 0; k < 2; ++k)
@@ -230,6 +231,10 @@ void CoaxialElement::Resolve(const std::vector<Component*>& all) {
     if (auto* r = dynamic_cast<RotorElement*>(c)) rotors.push_back(r), rotor_names.push_back(r->shared().name);
   const std::string accepted = "a <colibri:rotor> of this file: " +
                                (rotor_names.empty() ? std::string("none") : Join(rotor_names));
+  for (int k = 0; k < 2; ++k)
+    if (names[k].empty())
+      fail(std::string("missing required attribute '") + (k == 0 ? "upper" : "lower") +
+           "' (accepted: " + accepted + ")");
   RotorElement* rd[2] = {nullptr, nullptr};
   for (int k = 0; k < 2; ++k) {
     for (RotorElement* r : rotors)

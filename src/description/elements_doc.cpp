@@ -9,7 +9,7 @@ std::string DescribeBuiltInElements() {
   std::string out =
       "# Description elements\n\n"
       "Generated from the component registry by `colibri elements` (every built-in kind's "
-      "ElementSpec; the test `docs.elements_reference_is_the_registry` keeps this file equal to "
+      "ElementSpec; the test `ElementsReference.IsWhatTheRegistryGenerates` keeps this file equal to "
       "it). docs/aircraft-format.md explains the format; this page lists every element, "
       "attribute and parameter the built-in kinds accept, with SI units and defaults. A "
       "parameter may be written in any unit of its dimension (docs/aircraft-format.md, Units).\n\n";

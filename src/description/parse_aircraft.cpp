@@ -217,6 +217,8 @@ class Builder final : public BuildContext {
   const DescriptionContext& description() const override { return dc_; }
   void Add(BlockPtr block, int rank) override {
     if (!block) throw ConfigError("internal: a null block");
+    if (FindBlock(block->name()))
+      throw ConfigError("two blocks are named '" + block->name() + "'");
     for (const CommandSpec& c : block->facts().commands) AddCommand(c);
     built_.push_back(block.get());
     blocks_.push_back({rank, static_cast<int>(blocks_.size()), std::move(block), current_});
@@ -328,8 +330,8 @@ std::unique_ptr<Aircraft> BuildAircraft(const AircraftDescription& d) {
   for (const CommandRead& r : b.commands_) {
     if (b.driven_.count(r.signal)) continue;
     if (!r.input_if_unmixed)
-      throw ConfigError(r.where.ToString() + ": reads the effector '" + r.signal +
-                        "' but nothing drives it (" + r.hint + ")");
+      throw ConfigError(r.where.ToString() + ": reads the effector '" + r.signal + "', " +
+                        (r.hint.empty() ? std::string("but nothing drives it") : r.hint));
     bool exists = false;
     for (const auto& i : b.inputs_) exists |= i.name == r.signal;
     if (exists) continue;

@@ -110,7 +110,10 @@ std::shared_ptr<const ComponentKind> MakeComponentKind(
 const LinkFrame& DescriptionContext::Link(const ElementReader& at, const std::string& attribute) const {
   std::vector<std::string> names;
   for (const auto& [n, f] : links) names.push_back(n), (void)f;
-  const std::string link = at.Require(attribute);
+  if (at.Attr(attribute).empty())
+    at.Fail("missing required attribute '" + attribute + "' (accepted: a link of the URDF: " +
+            Join(names) + ")");
+  const std::string link = at.Attr(attribute);
   auto it = links.find(link);
   if (it == links.end())
     at.Fail("link '" + link + "' is not a link of the URDF (links: " + Join(names) + ")");
@@ -125,7 +128,7 @@ namespace {
 
 void DescribeSpec(const ElementSpec& s, int depth, std::ostringstream& os) {
   const std::string h(static_cast<size_t>(3 + std::min(depth, 3)), '#');
-  os << h << " <" << s.element << (s.model.empty() ? "" : " model=\"" + s.model + "\"") << ">"
+  os << h << " `<" << s.element << (s.model.empty() ? "" : " model=\"" + s.model + "\"") << ">`"
      << (s.default_model ? " (the default model)" : "") << "\n\n"
      << s.doc << (s.unique ? " At most one." : "") << (s.required ? " Required." : "") << "\n\n";
   if (!s.attributes.empty()) {

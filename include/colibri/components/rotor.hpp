@@ -209,7 +209,8 @@ class Rotor : public Block {
       cmd.reader = reader;
       cmd.declared = c.speed.squared ? "commanded rotor speed squared [rad^2/s^2]"
                                      : "commanded rotor speed [rad/s]";
-      cmd.hint = "or use <colibri:speed mode=\"constant\">";
+      cmd.hint = "but the file has no <colibri:mixer> to drive it (add a <colibri:mixer> with an "
+                 "<colibri:effector name=\"" + cmd.signal + "\">, or use <colibri:speed mode=\"constant\">)";
       ref_omega_ = DeclareCommand(cmd);
     } else if (c.speed.mode == SpeedMode::kState) {
       ref_omega_ = DeclareRef(c.speed.signal);
@@ -222,7 +223,8 @@ class Rotor : public Block {
         cmd.dimension = Dimension::kAngle;
         cmd.reader = reader;
         cmd.declared = std::string(pname[k]) + " blade pitch [rad]";
-        cmd.hint = "or give the rotor a fixed pitch";
+        cmd.hint = "but the file has no <colibri:mixer> to drive it (add a <colibri:mixer> with an "
+                   "<colibri:effector name=\"" + cmd.signal + "\">, or give the rotor a fixed pitch)";
         ref_theta_[k] = DeclareCommand(cmd);
       }
     if (!c.drive_momentum_param.empty()) ref_drive_momentum_ = DeclareRef(c.drive_momentum_param);

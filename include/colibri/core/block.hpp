@@ -132,7 +132,9 @@ struct CommandSpec {
   bool input_if_unmixed = false;
   std::string reader;    ///< who reads it: "rotor 'rotor1'", "the propulsion model 'm' of 'motor1'"
   std::string declared;  ///< what it is: "throttle [-] in [0, 1]", "collective pitch [rad]"
-  std::string hint;      ///< what else satisfies it, for the message when nothing drives it
+  /// The end of the message when nothing drives it: "<element>: reads the
+  /// effector 'x', <hint>" (default: "but nothing drives it").
+  std::string hint;
 };
 
 /// What a rotor model declares about itself (Rotor, components/rotor.hpp, fills
