@@ -8,16 +8,11 @@
 
 #include "colibri/components/mixer.hpp"
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 
 namespace colibri {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
 
 ElementSpec MixerSpec() {
   ElementSpec s;
@@ -66,7 +61,7 @@ std::unique_ptr<Component> ParseMixer(const ElementReader& e, DescriptionContext
     if (r.gains.size() != c->inputs.size())
       ef.Fail("mixer row '" + r.name + "' has " + std::to_string(r.gains.size()) +
               " gains but the mixer has " + std::to_string(c->inputs.size()) + " inputs (" +
-              Join(c->inputs) + "): K must be " + std::to_string(rows.size()) + " x " +
+              JoinNames(c->inputs) + "): K must be " + std::to_string(rows.size()) + " x " +
               std::to_string(c->inputs.size()));
     r.bias = ef.RequireNumber("bias");
     r.has_min = ef.Has("min");
@@ -105,7 +100,7 @@ void MixerElement::Build(BuildContext& ctx) const {
       std::vector<std::string> known;
       for (const auto& [k, v] : commands) known.push_back(k), (void)v;
       fail("effector '" + row.name + "' drives no block (effectors the blocks read: " +
-           (known.empty() ? "none" : Join(known)) + ")");
+           (known.empty() ? "none" : JoinNames(known)) + ")");
     }
     const CommandRead& c = cmd->second;
     auto si = [&](double v) {

@@ -7,18 +7,9 @@
 
 #include "colibri/components/rotor.hpp"
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 
 namespace colibri {
-
-namespace {
-
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
-}  // namespace
 
 ElementSpec RotorElementSpec(const std::string& model, const std::string& doc, double radial_points) {
   ElementSpec s;
@@ -230,7 +221,7 @@ void CoaxialElement::Resolve(const std::vector<Component*>& all) {
   for (Component* c : all)
     if (auto* r = dynamic_cast<RotorElement*>(c)) rotors.push_back(r), rotor_names.push_back(r->shared().name);
   const std::string accepted = "a <colibri:rotor> of this file: " +
-                               (rotor_names.empty() ? std::string("none") : Join(rotor_names));
+                               (rotor_names.empty() ? std::string("none") : JoinNames(rotor_names));
   for (int k = 0; k < 2; ++k)
     if (names[k].empty())
       fail(std::string("missing required attribute '") + (k == 0 ? "upper" : "lower") +

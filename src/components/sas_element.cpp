@@ -2,16 +2,11 @@
 
 #include "colibri/components/sas.hpp"
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 
 namespace colibri {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
 
 ElementSpec SasSpec() {
   ElementSpec s;
@@ -43,7 +38,7 @@ std::unique_ptr<Component> ParseSas(const ElementReader& e, DescriptionContext& 
     const std::vector<double> v = g.Numbers("values");
     if (v.size() != c->config.feedback.size())
       g.Fail("has " + std::to_string(v.size()) + " gains but the SAS feeds back " +
-             std::to_string(c->config.feedback.size()) + " states (" + Join(c->config.feedback) + ")");
+             std::to_string(c->config.feedback.size()) + " states (" + JoinNames(c->config.feedback) + ")");
     c->gains.emplace_back(in, v);
     c->gains_where.push_back(g.Where());
   }
@@ -69,7 +64,7 @@ void SasElement::Build(BuildContext& ctx) const {
       if (s.inputs[i] == gains[k].first) row = static_cast<long>(i);
     if (row < 0)
       throw ConfigError(gains_where[k].ToString() + ": input '" + gains[k].first +
-                        "' is not a mixer input (" + Join(s.inputs) + ")");
+                        "' is not a mixer input (" + JoinNames(s.inputs) + ")");
     for (size_t j = 0; j < gains[k].second.size(); ++j)
       s.gains(row, static_cast<long>(j)) = gains[k].second[j];
   }

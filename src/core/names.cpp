@@ -57,4 +57,10 @@ std::string SuggestNames(const std::string& name, const std::vector<std::string>
   return out;
 }
 
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& x : names) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
 }  // namespace colibri

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 #include "colibri/description/aircraft_description.hpp"
 #include "internal.hpp"
 
@@ -31,12 +32,6 @@ std::string Label(const XMLElement* e) {
 
 [[noreturn]] void Fail(const std::string& file, const XMLElement* e, const std::string& what) {
   throw ConfigError(internal::Where(file, e->GetLineNum(), Label(e)) + what);
-}
-
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
 }
 
 // The value of an element's `model` attribute, looking into its component
@@ -104,7 +99,7 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
       if (!it.kind) {
         std::vector<std::string> models = registry.Models(n);
         Fail(path, e, n.substr(8) + " model '" + model + "' is not known (accepted: " +
-                          Join(models) + ")");
+                          JoinNames(models) + ")");
       }
     } else if (!it.k) {
       try {
@@ -116,7 +111,7 @@ AircraftDescription ParseAircraftFile(const std::string& path) {
         std::vector<std::string> top = registry.Elements();
         for (const auto& p : plugins().Elements())
           if (std::find(top.begin(), top.end(), p) == top.end()) top.push_back(p);
-        Fail(path, e, "unknown colibri element (accepted under <robot>: " + Join(top) + ")");
+        Fail(path, e, "unknown colibri element (accepted under <robot>: " + JoinNames(top) + ")");
       }
     }
     if (it.kind) it.k = it.kind.get();

@@ -4,17 +4,12 @@
 #include <sstream>
 
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 #include "colibri/registry/component.hpp"
 
 namespace colibri {
 
 namespace {
-
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
 
 class FunctionKind final : public ComponentKind {
  public:
@@ -112,11 +107,11 @@ const LinkFrame& DescriptionContext::Link(const ElementReader& at, const std::st
   for (const auto& [n, f] : links) names.push_back(n), (void)f;
   if (at.Attr(attribute).empty())
     at.Fail("missing required attribute '" + attribute + "' (accepted: a link of the URDF: " +
-            Join(names) + ")");
+            JoinNames(names) + ")");
   const std::string link = at.Attr(attribute);
   auto it = links.find(link);
   if (it == links.end())
-    at.Fail("link '" + link + "' is not a link of the URDF (links: " + Join(names) + ")");
+    at.Fail("link '" + link + "' is not a link of the URDF (links: " + JoinNames(names) + ")");
   return it->second;
 }
 

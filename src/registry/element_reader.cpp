@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "colibri/core/errors.hpp"
+#include "colibri/core/names.hpp"
 #include "colibri/registry/component.hpp"
 
 namespace colibri {
@@ -50,12 +51,6 @@ std::string Label(const XMLElement* e) {
   return s;
 }
 
-std::string Join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
-}
-
 [[noreturn]] void FailAt(const std::string& file, const XMLElement* e, const std::string& what) {
   throw ConfigError(file + ":" + std::to_string(e->GetLineNum()) + ": <" + Label(e) + ">: " + what);
 }
@@ -81,7 +76,7 @@ void CheckAttributes(const std::string& file, const XMLElement* e,
     for (const auto& n : allowed) ok |= (n == a->Name());
     if (!ok)
       FailAt(file, e, std::string("unknown attribute '") + a->Name() +
-                          "' (accepted: " + (allowed.empty() ? "none" : Join(allowed)) + ")");
+                          "' (accepted: " + (allowed.empty() ? "none" : JoinNames(allowed)) + ")");
   }
 }
 
@@ -95,7 +90,7 @@ void CheckChildren(const std::string& file, const XMLElement* e, const ElementSp
     for (const auto& n : allowed) ok |= (n == ch->Name());
     if (!ok)
       FailAt(file, ch, std::string("unknown element <") + ch->Name() + "> inside <" + e->Name() +
-                           "> (accepted: " + (allowed.empty() ? "none" : Join(allowed)) + ")");
+                           "> (accepted: " + (allowed.empty() ? "none" : JoinNames(allowed)) + ")");
   }
   for (const auto& c : spec.children) {
     if (!c.unique) continue;
@@ -177,7 +172,7 @@ void ElementReader::Validate() {
       const ParamRule* rule = spec.Param(n);
       if (!rule)
         FailAt(s->file, p, "unknown parameter '" + n + "' in <" + Label(s->e) +
-                               "> (accepted: " + (names.empty() ? "none" : Join(names)) + ")");
+                               "> (accepted: " + (names.empty() ? "none" : JoinNames(names)) + ")");
       const char* vv = p->Attribute("value");
       if (!vv || !*vv) FailAt(s->file, p, "missing required attribute 'value'");
       const double v = ParseNumber(s->file, p, vv, "value of '" + n + "'");

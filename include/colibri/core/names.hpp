@@ -16,6 +16,9 @@ namespace colibri {
 
 /// Optimal-string-alignment distance between `a` and `b` (see above):
 /// EditDistance("rotor1.omgea", "rotor1.omega") == 1 (one transposition).
+/// "a, b, c": names joined for a message's "(accepted: ...)" list.
+std::string JoinNames(const std::vector<std::string>& names);
+
 int EditDistance(const std::string& a, const std::string& b);
 
 /// How far a name typed by a user is from a candidate name: the edit distance
