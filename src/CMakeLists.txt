@@ -27,6 +27,7 @@ add_library(colibri
   description/parse_aircraft.cpp
   components/propulsion_model.cpp
   plugin/plugin_loader.cpp
+  plugin/plugin_manifest.cpp
 )
 add_library(colibri::colibri ALIAS colibri)
 set_target_properties(colibri PROPERTIES VERSION ${PROJECT_VERSION}
@@ -83,3 +84,17 @@ set_target_properties(colibri_cli PROPERTIES OUTPUT_NAME colibri
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(colibri_cli PRIVATE colibri colibri_warnings CLI11::CLI11)
 install(TARGETS colibri_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ---- the plugin manifest writer ------------------------------------------------
+# colibri_add_plugin (cmake/colibriPluginHelpers.cmake) runs it after every link
+# of a plugin to write the plugin's declarative manifest beside it. Installed
+# and exported as colibri::plugin_manifest, so that out-of-tree plugin projects
+# get it from find_package(colibri); the in-tree alias has the same name.
+add_executable(colibri_plugin_manifest plugin/colibri_plugin_manifest.cpp)
+set_target_properties(colibri_plugin_manifest PROPERTIES
+                      OUTPUT_NAME colibri-plugin-manifest EXPORT_NAME plugin_manifest
+                      INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(colibri_plugin_manifest PRIVATE colibri colibri_warnings)
+add_executable(colibri::plugin_manifest ALIAS colibri_plugin_manifest)
+install(TARGETS colibri_plugin_manifest EXPORT colibriTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -56,17 +56,31 @@ set(COLIBRI_BROKEN_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken_plugins")
 add_subdirectory(plugin/broken)
 set(COLIBRI_INPUT_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/input_plugins")
 add_subdirectory(plugin/throttle)
-foreach(t plugin_plugin_loader_test plugin_throttle_input_test)
+# The battery example's plugin (examples/battery_plugin), built in tree.
+set(COLIBRI_BATTERY_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/battery_plugin")
+add_subdirectory(plugin/battery)
+foreach(t plugin_plugin_loader_test plugin_throttle_input_test plugin_manifest_test
+          plugin_battery_test)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE
       COLIBRI_BROKEN_PLUGIN_DIR="${COLIBRI_BROKEN_PLUGIN_DIR}"
       COLIBRI_INPUT_PLUGIN_DIR="${COLIBRI_INPUT_PLUGIN_DIR}"
+      COLIBRI_BATTERY_PLUGIN_DIR="${COLIBRI_BATTERY_PLUGIN_DIR}"
+      COLIBRI_MANIFEST_TOOL="$<TARGET_FILE:colibri_plugin_manifest>"
       COLIBRI_LIBRARY_DIR="$<TARGET_FILE_DIR:colibri>"
       COLIBRI_BUILD_DIR="${PROJECT_BINARY_DIR}")
     add_dependencies(${t} colibri_broken_plugins test_input_motors malpica_dc_motor
-                     dc_motor_inductance)
+                     dc_motor_inductance battery colibri_plugin_manifest)
   endif()
 endforeach()
+# The battery's block tests construct its blocks directly: its sources are
+# compiled into the test (not the registration, plugin.cpp).
+if(TARGET plugin_battery_test)
+  target_sources(plugin_battery_test PRIVATE
+    "${PROJECT_SOURCE_DIR}/examples/battery_plugin/battery_pack.cpp"
+    "${PROJECT_SOURCE_DIR}/examples/battery_plugin/esc_dc_motor.cpp")
+  target_include_directories(plugin_battery_test PRIVATE "${PROJECT_SOURCE_DIR}/examples/battery_plugin")
+endif()
 foreach(t propulsion_dc_motor_test propulsion_geared_drive_test)
   if(TARGET ${t})
     add_dependencies(${t} malpica_dc_motor dc_motor_inductance)

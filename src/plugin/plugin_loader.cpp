@@ -1,3 +1,7 @@
+// The plugin registry (plugin_loader.hpp): scanning folders by manifest,
+// loading a library when one of its models or kinds is used, duplicates, the
+// kinds' lifetime wrappers, and the `colibri plugins` listing.
+
 #include "colibri/plugin/plugin_loader.hpp"
 
 #include <dlfcn.h>
@@ -9,64 +13,155 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "colibri/core/errors.hpp"
 #include "colibri/plugin/plugin_abi.hpp"
+#include "colibri/plugin/plugin_manifest.hpp"
 #include "../core/library_location.hpp"
 #include "colibri/version.hpp"
+
+// TEMPORARY (until the propulsion element is merged from main).
+#define COLIBRI_PENDING_PROPULSION_KIND 1
 
 namespace colibri {
 
 namespace fs = std::filesystem;
 
-// An open library; closed when the last object made from it is gone.
+// A library found by its manifest; opened when one of its models or kinds is
+// used, and closed when the last object made from it is gone.
 struct PluginRegistry::Library {
-  std::string path;
-  void* handle = nullptr;
-  const ColibriPluginManifest* manifest = nullptr;
+  std::string path;           ///< the .so
+  std::string manifest_path;  ///< its manifest file ("" when LoadLibrary found none)
   PluginOrigin origin = PluginOrigin::kPluginPath;
+  PluginManifest manifest;  ///< from the file; never changed after construction
+  /// Per model, the parameter table with its strings in `manifest`.
+  std::vector<std::vector<PropulsionParamSpec>> params;
+
+  std::mutex mutex;  ///< guards the rest (loading happens on first use)
+  bool tried = false;
+  std::string error;  ///< why it cannot be loaded, once tried
+  void* handle = nullptr;
+  const ColibriPluginManifest* live = nullptr;
+
+  Library() = default;
+  Library(const Library&) = delete;
+  Library& operator=(const Library&) = delete;
   ~Library() {
     if (handle) dlclose(handle);
   }
+
+  void SetManifest(PluginManifest m) {
+    manifest = std::move(m);
+    params.clear();
+    for (const auto& model : manifest.models) {
+      std::vector<PropulsionParamSpec> table;
+      for (const auto& p : model.params)
+        table.push_back({p.name.c_str(), p.dimension, p.required, p.default_value,
+                         p.description.c_str()});
+      params.push_back(std::move(table));
+    }
+  }
+
+  // Opens the library once, checks its live manifest against the host's stamp
+  // and against the manifest file; returns whether this call opened it.
+  // Throws the reason (the same every time) if it cannot be used.
+  bool Load() {
+    std::lock_guard<std::mutex> lock(mutex);
+    bool opened = false;
+    if (!tried) {
+      tried = true;
+      try {
+        dlerror();
+        handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!handle) {
+          const char* why = dlerror();
+          throw ConfigError(path + ": cannot load the plugin library: " +
+                            (why ? why : "unknown reason"));
+        }
+        dlerror();
+        void* sym = dlsym(handle, COLIBRI_PLUGIN_ENTRY_NAME);
+        if (!sym)
+          throw ConfigError(path + ": not a colibri plugin: it exports no symbol '" +
+                            COLIBRI_PLUGIN_ENTRY_NAME +
+                            "' (define one with COLIBRI_PLUGIN in colibri/plugin/register_plugin.hpp)");
+        ColibriPluginEntry entry;
+        std::memcpy(&entry, &sym, sizeof(entry));
+        const ColibriPluginManifest* m = entry();
+        if (!m) throw ConfigError(path + ": the plugin's manifest function returned null");
+        PluginManifest described = DescribeLiveManifest(*m, path);
+        described.file = fs::path(path).filename().string();
+        if (!manifest_path.empty()) {
+          const std::vector<std::string> diffs = PluginManifestDifferences(manifest, described);
+          if (!diffs.empty()) {
+            std::string where;
+            for (const auto& d : diffs) where += (where.empty() ? "" : ", ") + d;
+            throw ConfigError(manifest_path +
+                              ": stale plugin manifest: it does not describe " + path +
+                              " as the library describes itself (they differ at " + where +
+                              "); rebuild the plugin (colibri_add_plugin rewrites the manifest "
+                              "after every link) or rewrite it with `colibri-plugin-manifest " +
+                              path + "`");
+          }
+        } else {
+          SetManifest(std::move(described));
+        }
+        live = m;
+        opened = true;
+      } catch (const ConfigError& e) {
+        error = e.what();
+        live = nullptr;
+        if (handle) dlclose(handle);
+        handle = nullptr;
+      }
+    }
+    if (!error.empty()) throw ConfigError(error);
+    return opened;
+  }
+
+  // Creates model `index`'s block; the block keeps `self` (this library) loaded.
+  static BlockPtr Create(const std::shared_ptr<Library>& self, int index,
+                         const PropulsionConfig& config) {
+    const ColibriPluginModel& m = self->live->models[index];
+    PropulsionConfig c = config;
+    if (c.input.empty()) c.input = c.name + "." + m.input.name;
+    char error[1024] = {0};
+    Block* b = m.create(&c, error, sizeof(error));
+    if (!b)
+      throw ConfigError(std::string(error[0] ? error : "the plugin could not create the model") +
+                        " [plugin " + self->path + "]");
+    BlockDeleter del;
+    del.keep_alive = self;  // the library stays loaded while the block lives
+    del.destroy = m.destroy;
+    return BlockPtr(b, del);
+  }
 };
 
-// One model name: the library that provides it (the first found) and what it
-// says about the model.
+// One model name: the library that provides it (the first found) and what its
+// manifest says about the model.
 struct PluginRegistry::Entry {
   PluginModelInfo info;
   std::shared_ptr<Library> lib;
-  int index = 0;  ///< in lib->manifest->models
+  int index = 0;  ///< in lib->manifest.models (and in the live table: they agree)
+};
+
+// One kind (element, model): the library that provides it and its manifest entry.
+struct PluginRegistry::KindEntry {
+  PluginKindInfo info;
+  std::shared_ptr<Library> lib;
+  int index = 0;  ///< in lib->manifest.kinds
+};
+
+// What is made and loaded on use (the registry's lookups are const).
+struct PluginRegistry::Cache {
+  std::mutex mutex;
+  std::map<std::pair<std::string, std::string>, std::shared_ptr<const ComponentKind>> kinds;
+  std::vector<std::string> loaded;
 };
 
 namespace {
-
-// Differences between the plugin's ABI stamp and the host's, "" if none.
-std::string CompareStamps(const ColibriPluginStamp& p, const ColibriPluginStamp& h) {
-  std::ostringstream os;
-  auto field = [&](const char* what, long plugin, long host) {
-    if (plugin != host) os << ' ' << what << " (plugin " << plugin << ", host " << host << ')';
-  };
-  field("ABI version", p.abi_version, h.abi_version);
-  if (p.abi_version != h.abi_version) return os.str();  // the rest may not even be laid out alike
-  field("sizeof(Block)", p.block_size, h.block_size);
-  field("alignof(Block)", p.block_align, h.block_align);
-  field("sizeof(Jet)", p.jet_size, h.jet_size);
-  field("alignof(Jet)", p.jet_align, h.jet_align);
-  field("sizeof(PropulsionConfig)", p.config_size, h.config_size);
-  field("sizeof(EvalContext)", p.context_size, h.context_size);
-  field("sizeof(ColibriPluginModel)", p.model_size, h.model_size);
-  field("sizeof(PropulsionModel)", p.propulsion_model_size, h.propulsion_model_size);
-  field("Eigen world version", p.eigen_world, h.eigen_world);
-  field("Eigen major version", p.eigen_major, h.eigen_major);
-  field("Eigen minor version", p.eigen_minor, h.eigen_minor);
-  field("Ceres major version", p.ceres_major, h.ceres_major);
-  field("Ceres minor version", p.ceres_minor, h.ceres_minor);
-  if (std::strncmp(p.compiler, h.compiler, sizeof(p.compiler)) != 0)
-    os << " compiler (plugin '" << std::string(p.compiler, strnlen(p.compiler, sizeof(p.compiler)))
-       << "', host '" << h.compiler << "')";
-  return os.str();
-}
 
 bool Contains(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
@@ -85,7 +180,7 @@ std::string Number(double v) {
 }
 
 // A file's identity for "the same file reached twice": its canonical path
-// (symbolic links resolved); "" if it cannot be resolved.
+// (symbolic links resolved); the path itself if it cannot be resolved.
 std::string Canonical(const fs::path& p) {
   std::error_code ec;
   const fs::path c = fs::weakly_canonical(p, ec);
@@ -99,14 +194,96 @@ bool SameFile(const std::string& a, const std::string& b) {
   return fs::equivalent(a, b, ec) && !ec;
 }
 
-// The models of a manifest, by name.
-std::vector<std::string> ModelNames(const ColibriPluginManifest& m) {
-  std::vector<std::string> out;
-  for (int k = 0; k < m.num_models; ++k) out.push_back(m.models[k].name);
-  return out;
+std::string KindLabel(const std::string& element, const std::string& model) {
+  return "<" + element + (model.empty() ? "" : " model='" + model + "'") + ">";
 }
 
-// A plain function of this library, for dladdr.
+// ---- a plugin's kind, as the host hands it out ---------------------------------------
+// The kind, every component it parses and every block those build hold the
+// library (`keep`) so that the plugin's code and vtables outlive them.
+
+// Forwards to the caller's BuildContext; blocks added get `keep` in their deleter.
+class KeepAliveContext final : public BuildContext {
+ public:
+  KeepAliveContext(BuildContext& inner, std::shared_ptr<void> keep)
+      : inner_(inner), keep_(std::move(keep)) {}
+  const DescriptionContext& description() const override { return inner_.description(); }
+  void Add(BlockPtr block, int rank) override {
+    BlockDeleter del = block.get_deleter();
+    Block* raw = block.release();
+    if (raw) {
+      if (del.keep_alive)
+        del.keep_alive = std::make_shared<std::pair<std::shared_ptr<void>, std::shared_ptr<void>>>(
+            del.keep_alive, keep_);
+      else
+        del.keep_alive = keep_;
+    }
+    inner_.Add(BlockPtr(raw, std::move(del)), rank);
+  }
+  std::vector<const Block*> blocks() const override { return inner_.blocks(); }
+  const Block* FindBlock(const std::string& name) const override { return inner_.FindBlock(name); }
+  void AddInput(const InputSpec& input) override { inner_.AddInput(input); }
+  const std::vector<InputSpec>& inputs() const override { return inner_.inputs(); }
+  void Route(const std::string& signal, const std::string& replacement) override {
+    inner_.Route(signal, replacement);
+  }
+  std::string Routed(const std::string& signal) const override { return inner_.Routed(signal); }
+  void Drive(const std::string& command) override { inner_.Drive(command); }
+
+ private:
+  BuildContext& inner_;
+  std::shared_ptr<void> keep_;
+};
+
+// A component a plugin's kind parsed. The parser sets `where` and `kind` on
+// this wrapper after Parse: they are handed on before each call.
+class PluginComponent final : public Component {
+ public:
+  PluginComponent(std::unique_ptr<Component> inner, std::shared_ptr<void> keep)
+      : keep_(std::move(keep)), inner_(std::move(inner)) {
+    where = inner_->where;
+    kind = inner_->kind;
+    block_names = inner_->block_names;
+  }
+  void Declare(BuildContext& ctx) const override {
+    Sync();
+    KeepAliveContext c(ctx, keep_);
+    inner_->Declare(c);
+  }
+  int build_stage() const override { return inner_->build_stage(); }
+  int block_rank() const override { return inner_->block_rank(); }
+  void Build(BuildContext& ctx) const override {
+    Sync();
+    KeepAliveContext c(ctx, keep_);
+    inner_->Build(c);
+  }
+
+ private:
+  void Sync() const {
+    inner_->where = where;
+    inner_->kind = kind;
+    inner_->block_names = block_names;
+  }
+  std::shared_ptr<void> keep_;        // declared first: released after inner_
+  std::unique_ptr<Component> inner_;  // made and destroyed by the plugin's code
+};
+
+class PluginKind final : public ComponentKind {
+ public:
+  PluginKind(const ComponentKind* kind, std::shared_ptr<void> keep)
+      : keep_(std::move(keep)), kind_(kind) {}
+  const ElementSpec& spec() const override { return kind_->spec(); }
+  std::unique_ptr<Component> Parse(const ElementReader& element,
+                                   DescriptionContext& ctx) const override {
+    std::unique_ptr<Component> c = kind_->Parse(element, ctx);
+    if (!c) element.Fail("the plugin's kind returned no component");
+    return std::make_unique<PluginComponent>(std::move(c), keep_);
+  }
+
+ private:
+  std::shared_ptr<void> keep_;
+  const ComponentKind* kind_;  // a static object of the plugin
+};
 
 }  // namespace
 
@@ -129,6 +306,8 @@ std::string PluginInputInfo::Describe() const {
   return s;
 }
 
+std::string PluginKindInfo::Label() const { return KindLabel(element, model); }
+
 // The folder next to the file that holds this code (libcolibri.so, or the
 // executable of a static build), found at run time, so that an installed
 // colibri finds <its libdir>/colibri/plugins wherever it was installed (cmake
@@ -140,7 +319,8 @@ std::string PluginRegistry::NextToLibraryDir() {
 }
 
 std::vector<PluginFolder> PluginRegistry::DefaultSearchPath(
-    const std::string& description_dir, const std::vector<std::string>& description_models) {
+    const std::string& description_dir, const std::vector<std::string>& description_models,
+    const std::vector<std::string>& description_elements) {
   std::vector<PluginFolder> path;
   if (const char* env = std::getenv("COLIBRI_PLUGIN_PATH")) {
     std::stringstream ss(env);
@@ -151,10 +331,12 @@ std::vector<PluginFolder> PluginRegistry::DefaultSearchPath(
   const std::string next = NextToLibraryDir();
   if (!next.empty()) path.emplace_back(next, PluginOrigin::kNextToLibrary);
   if (!description_dir.empty()) {
-    std::vector<std::string> models;
+    std::vector<std::string> models, elements;
     for (const auto& m : description_models)
       if (!Contains(models, m)) models.push_back(m);
-    path.emplace_back(description_dir, PluginOrigin::kDescription, models);
+    for (const auto& e : description_elements)
+      if (!Contains(elements, e)) elements.push_back(e);
+    path.emplace_back(description_dir, PluginOrigin::kDescription, models, elements);
   }
   return path;
 }
@@ -164,17 +346,32 @@ std::vector<PluginFolder> DescriptionPluginSearchPath(const std::string& path) {
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw ConfigError(path + ": cannot read the description: " +
                       (doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));
-  std::vector<std::string> models;
-  if (const tinyxml2::XMLElement* robot = doc.RootElement())
-    for (const tinyxml2::XMLElement* e = robot->FirstChildElement("colibri:propulsion"); e;
-         e = e->NextSiblingElement("colibri:propulsion"))
-      if (const char* m = e->Attribute("model")) models.push_back(m);
+  std::vector<std::string> models, elements;
+  const ComponentRegistry& built_in = ComponentRegistry::BuiltIn();
+  // Every `model` attribute, at any depth.
+  auto walk = [&](const tinyxml2::XMLElement* e, auto&& self) -> void {
+    for (; e; e = e->NextSiblingElement()) {
+      if (const char* m = e->Attribute("model"))
+        if (!Contains(models, m)) models.push_back(m);
+      self(e->FirstChildElement(), self);
+    }
+  };
+  if (const tinyxml2::XMLElement* robot = doc.RootElement()) {
+    walk(robot->FirstChildElement(), walk);
+    for (const tinyxml2::XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string name = e->Name();
+      // (Propulsion models are named by their model attribute.)
+      if (name.rfind("colibri:", 0) == 0 && name != "colibri:propulsion" &&
+          !built_in.KnowsElement(name) && !Contains(elements, name))
+        elements.push_back(name);
+    }
+  }
   const std::string dir = fs::path(path).parent_path().string();
-  return PluginRegistry::DefaultSearchPath(dir.empty() ? "." : dir, models);
+  return PluginRegistry::DefaultSearchPath(dir.empty() ? "." : dir, models, elements);
 }
 
 PluginRegistry::PluginRegistry(std::vector<PluginFolder> search_path)
-    : search_path_(std::move(search_path)) {
+    : search_path_(std::move(search_path)), cache_(std::make_unique<Cache>()) {
   for (const auto& folder : search_path_) {
     std::error_code ec;
     if (!fs::is_directory(folder.dir, ec)) continue;
@@ -192,24 +389,31 @@ PluginRegistry::PluginRegistry(std::vector<PluginFolder> search_path)
       seen_.push_back(f);
       std::shared_ptr<Library> lib;
       try {
-        lib = Open(f);
+        lib = Scan(f, folder.origin);
       } catch (const ConfigError& e) {
         problems_.push_back(e.what());
         continue;
       }
-      lib->origin = folder.origin;
       if (folder.origin == PluginOrigin::kDescription) {
-        const std::vector<std::string> provides = ModelNames(*lib->manifest);
         bool wanted = false;
-        for (const auto& m : provides) wanted |= Contains(folder.models, m);
-        if (!wanted) {  // closed when `lib` goes out of scope
+        std::vector<std::string> provides;
+        for (const auto& m : lib->manifest.models) {
+          provides.push_back(m.name);
+          wanted |= Contains(folder.models, m.name);
+        }
+        for (const auto& k : lib->manifest.kinds) {
+          provides.push_back(KindLabel(k.element, k.model));
+          wanted |= Contains(folder.elements, k.element) ||
+                    (!k.model.empty() && Contains(folder.models, k.model));
+        }
+        if (!wanted) {
           ignored_.push_back(f + " (provides " + Join(provides) +
                              "; the description names none of them)");
           continue;
         }
-        Register(lib, folder.models);
+        Register(lib, &folder);
       } else {
-        Register(lib, {});
+        Register(lib, nullptr);
       }
       libraries_.push_back(std::move(lib));
     }
@@ -218,75 +422,86 @@ PluginRegistry::PluginRegistry(std::vector<PluginFolder> search_path)
 
 PluginRegistry::~PluginRegistry() = default;
 
-std::shared_ptr<PluginRegistry::Library> PluginRegistry::Open(const std::string& path) const {
+std::shared_ptr<PluginRegistry::Library> PluginRegistry::Scan(const std::string& path,
+                                                              PluginOrigin origin) {
+  const std::string manifest_path = PluginManifestPath(path);
+  std::error_code ec;
+  if (!fs::exists(manifest_path, ec))
+    throw ConfigError(path + ": no plugin manifest beside it (" + manifest_path +
+                      "): a plugin library ships with its declarative manifest, written when "
+                      "colibri_add_plugin builds it; rebuild the plugin with colibri_add_plugin, "
+                      "or write the manifest with `colibri-plugin-manifest " + path + "`");
+  PluginManifest m = ReadPluginManifest(manifest_path);
+  const std::string diff = CompareStamps(m.stamp, internal::MakeStamp());
+  if (!diff.empty())
+    throw ConfigError(path + ": ABI mismatch, rebuild the plugin against this colibri:" + diff +
+                      " (from its manifest " + manifest_path + ")");
+  const std::string file = fs::path(path).filename().string();
+  if (m.file != file)
+    throw ConfigError(manifest_path + ": the manifest describes '" + m.file + "', not " + file +
+                      " (a renamed library needs its manifest rewritten: `colibri-plugin-manifest " +
+                      path + "`)");
+  CheckPluginManifest(m, manifest_path);
   auto lib = std::make_shared<Library>();
   lib->path = path;
-  dlerror();
-  lib->handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!lib->handle) {
-    const char* why = dlerror();
-    throw ConfigError(path + ": cannot load the plugin library: " + (why ? why : "unknown reason"));
-  }
-  dlerror();
-  void* sym = dlsym(lib->handle, COLIBRI_PLUGIN_ENTRY_NAME);
-  if (!sym)
-    throw ConfigError(path + ": not a colibri plugin: it exports no symbol '" +
-                      COLIBRI_PLUGIN_ENTRY_NAME + "' (define one with COLIBRI_PLUGIN in "
-                      "colibri/plugin/register_plugin.hpp)");
-  ColibriPluginEntry entry;
-  std::memcpy(&entry, &sym, sizeof(entry));
-  const ColibriPluginManifest* m = entry();
-  if (!m) throw ConfigError(path + ": the plugin's manifest function returned null");
-  const std::string diff = CompareStamps(m->stamp, internal::MakeStamp());
-  if (!diff.empty())
-    throw ConfigError(path + ": ABI mismatch, rebuild the plugin against this colibri:" + diff);
-  if (m->num_models < 0 || (m->num_models > 0 && !m->models))
-    throw ConfigError(path + ": the manifest's model table is invalid");
-  std::vector<std::string> names;
-  for (int k = 0; k < m->num_models; ++k) {
-    const ColibriPluginModel& model = m->models[k];
-    if (!model.name || !model.name[0] || !model.create || !model.destroy)
-      throw ConfigError(path + ": model " + std::to_string(k) + " of the manifest is incomplete");
-    const std::string name = model.name;
-    if (Contains(names, name))
-      throw ConfigError(path + ": the manifest registers the model '" + name + "' twice");
-    names.push_back(name);
-    const PropulsionInputSpec& in = model.input;
-    const int dim = static_cast<int>(in.dimension);
-    if (!in.name || !in.name[0] || std::strpbrk(in.name, " \t\n.:") != nullptr)
-      throw ConfigError(path + ": model '" + name +
-                        "' declares no usable input name (PropulsionInputSpec::name, e.g. "
-                        "\"throttle\": the default signal is <block>.<name>)");
-    if (dim < static_cast<int>(Dimension::kNone) || dim > static_cast<int>(Dimension::kViscousFriction))
-      throw ConfigError(path + ": model '" + name + "' declares an input of unknown dimension " +
-                        std::to_string(dim));
-    if (!(in.min < in.max))
-      throw ConfigError(path + ": model '" + name + "' declares the input range [" +
-                        Number(in.min) + ", " + Number(in.max) +
-                        "]: min must be smaller than max (use +-infinity for an open end)");
-  }
-  lib->manifest = m;
+  lib->manifest_path = manifest_path;
+  lib->origin = origin;
+  lib->SetManifest(std::move(m));
   return lib;
 }
 
 void PluginRegistry::LoadLibrary(const std::string& path, PluginOrigin origin) {
   const std::string canonical = Canonical(path);
   for (const auto& l : libraries_)
-    if (SameFile(Canonical(l->path), canonical)) return;  // already loaded: the same file
-  std::shared_ptr<Library> lib = Open(path);
+    if (SameFile(Canonical(l->path), canonical)) return;  // already found: the same file
+  auto lib = std::make_shared<Library>();
+  lib->path = path;
   lib->origin = origin;
+  const std::string manifest_path = PluginManifestPath(path);
+  std::error_code ec;
+  if (fs::exists(manifest_path, ec)) {
+    PluginManifest m = ReadPluginManifest(manifest_path);
+    const std::string diff = CompareStamps(m.stamp, internal::MakeStamp());
+    if (!diff.empty())
+      throw ConfigError(path + ": ABI mismatch, rebuild the plugin against this colibri:" + diff +
+                        " (from its manifest " + manifest_path + ")");
+    lib->manifest_path = manifest_path;
+    lib->SetManifest(std::move(m));
+  }
+  lib->Load();  // throws the reason; without a manifest file, takes the live one
+  {
+    std::lock_guard<std::mutex> lock(cache_->mutex);
+    cache_->loaded.push_back(path);
+  }
   seen_.push_back(canonical);
-  Register(lib, {});
+  Register(lib, nullptr);
   libraries_.push_back(std::move(lib));
 }
 
-void PluginRegistry::Register(const std::shared_ptr<Library>& lib,
-                              const std::vector<std::string>& only) {
-  const ColibriPluginManifest& man = *lib->manifest;
-  for (int k = 0; k < man.num_models; ++k) {
-    const ColibriPluginModel& m = man.models[k];
-    if (!only.empty() && !Contains(only, m.name)) continue;
-    const std::string here = lib->path + " (" + OriginName(lib->origin) + ")";
+void PluginRegistry::Register(const std::shared_ptr<Library>& lib, const PluginFolder* only) {
+  const PluginManifest& man = lib->manifest;
+  const std::string here = lib->path + " (" + OriginName(lib->origin) + ")";
+  // Whether a second provider is resolved by the user's order (a warning) or
+  // is a conflict; returns the conflict message or "".
+  auto duplicate = [&](const std::string& what, const std::string& used_path, PluginOrigin used_origin,
+                       std::vector<std::string>& duplicates) -> std::string {
+    const std::string used = used_path + " (" + OriginName(used_origin) + ")";
+    duplicates.push_back(here);
+    if (used_origin == PluginOrigin::kPluginPath || lib->origin == PluginOrigin::kPluginPath) {
+      warnings_.push_back(what + " is provided by " + used + " and by " + here + ": using " +
+                          used_path + ", the first in the order COLIBRI_PLUGIN_PATH sets");
+      return "";
+    }
+    const std::string msg =
+        what + " is provided by two libraries, " + used + " and " + here +
+        ": remove one of them, or put the folder of the one to use on COLIBRI_PLUGIN_PATH "
+        "(searched first; a duplicate found through it is used with a warning)";
+    conflicts_.push_back(msg);
+    return msg;
+  };
+  for (size_t k = 0; k < man.models.size(); ++k) {
+    const PluginManifest::Model& m = man.models[k];
+    if (only && !Contains(only->models, m.name)) continue;
     Entry* existing = nullptr;
     for (auto& e : entries_)
       if (e.info.name == m.name) existing = &e;
@@ -294,38 +509,63 @@ void PluginRegistry::Register(const std::shared_ptr<Library>& lib,
       Entry e;
       PluginModelInfo& info = e.info;
       info.name = m.name;
-      info.description = m.description ? m.description : "";
+      info.description = m.description;
       info.library = lib->path;
-      info.library_name = man.library ? man.library : "";
-      info.version = man.version ? man.version : "";
+      info.library_name = man.library;
+      info.version = man.version;
       info.origin = lib->origin;
-      info.params.assign(m.params, m.params + m.num_params);
+      info.params = lib->params[k];
       info.input.name = m.input.name;
       info.input.dimension = m.input.dimension;
       info.input.min = m.input.min;
       info.input.max = m.input.max;
-      info.input.description = m.input.description ? m.input.description : "";
+      info.input.description = m.input.description;
       e.lib = lib;
-      e.index = k;
+      e.index = static_cast<int>(k);
       entries_.push_back(std::move(e));
       continue;
     }
     PluginModelInfo& info = existing->info;
-    const std::string used = info.library + " (" + OriginName(info.origin) + ")";
-    info.duplicates.push_back(here);
-    if (info.origin == PluginOrigin::kPluginPath || lib->origin == PluginOrigin::kPluginPath) {
-      warnings_.push_back("the propulsion model '" + info.name + "' is provided by " + used +
-                          " and by " + here + ": using " + info.library +
-                          ", the first in the order COLIBRI_PLUGIN_PATH sets");
-    } else {
-      const std::string msg =
-          "the propulsion model '" + info.name + "' is provided by two libraries, " + used +
-          " and " + here +
-          ": remove one of them, or put the folder of the one to use on COLIBRI_PLUGIN_PATH "
-          "(searched first; a duplicate found through it is used with a warning)";
-      conflicts_.push_back(msg);
-      info.conflict += (info.conflict.empty() ? "" : "; ") + msg;
+    const std::string msg = duplicate("the propulsion model '" + info.name + "'", info.library,
+                                      info.origin, info.duplicates);
+    if (!msg.empty()) info.conflict += (info.conflict.empty() ? "" : "; ") + msg;
+  }
+  const ComponentRegistry& built_in = ComponentRegistry::BuiltIn();
+  for (size_t k = 0; k < man.kinds.size(); ++k) {
+    const PluginManifest::Kind& kd = man.kinds[k];
+    if (only && !Contains(only->elements, kd.element) &&
+        !(!kd.model.empty() && Contains(only->models, kd.model)))
+      continue;
+    const std::string label = KindLabel(kd.element, kd.model);
+    if (built_in.KnowsElement(kd.element) &&
+        (kd.model.empty() || Contains(built_in.Models(kd.element), kd.model))) {
+      warnings_.push_back("the kind " + label + " of " + here +
+                          " is built into colibri: the built-in one is used");
+      continue;
     }
+    KindEntry* existing = nullptr;
+    for (auto& e : kinds_)
+      if (e.info.element == kd.element && e.info.model == kd.model) existing = &e;
+    if (!existing) {
+      KindEntry e;
+      PluginKindInfo& info = e.info;
+      info.element = kd.element;
+      info.model = kd.model;
+      info.description = kd.description;
+      info.spec = kd.spec;
+      info.library = lib->path;
+      info.library_name = man.library;
+      info.version = man.version;
+      info.origin = lib->origin;
+      e.lib = lib;
+      e.index = static_cast<int>(k);
+      kinds_.push_back(std::move(e));
+      continue;
+    }
+    PluginKindInfo& info = existing->info;
+    const std::string msg =
+        duplicate("the kind " + label, info.library, info.origin, info.duplicates);
+    if (!msg.empty()) info.conflict += (info.conflict.empty() ? "" : "; ") + msg;
   }
 }
 
@@ -341,43 +581,171 @@ std::vector<PluginModelInfo> PluginRegistry::Models() const {
   return out;
 }
 
-PluginModelInfo PluginRegistry::Find(const std::string& model) const {
-  if (const Entry* e = FindEntry(model)) {
-    if (!e->info.conflict.empty()) throw ConfigError(e->info.conflict);
-    return e->info;
-  }
+std::vector<PluginKindInfo> PluginRegistry::Kinds() const {
+  std::vector<PluginKindInfo> out;
+  for (const auto& e : kinds_) out.push_back(e.info);
+  return out;
+}
+
+std::vector<std::string> PluginRegistry::loaded() const {
+  std::lock_guard<std::mutex> lock(cache_->mutex);
+  return cache_->loaded;
+}
+
+std::vector<std::string> PluginRegistry::Elements() const {
+  std::vector<std::string> out;
+  if (!entries_.empty()) out.push_back("colibri:propulsion");
+  for (const auto& k : kinds_)
+    if (!Contains(out, k.info.element)) out.push_back(k.info.element);
+  return out;
+}
+
+std::string PluginRegistry::LookedIn() const {
   std::ostringstream os;
-  os << "no plugin provides the propulsion model '" << model << "'; looked in:";
+  os << "looked in:";
   for (const auto& d : search_path_) {
     os << ' ' << d.dir << " (" << OriginName(d.origin);
-    if (d.origin == PluginOrigin::kDescription)
-      os << ", for " << (d.models.empty() ? "no model" : Join(d.models));
+    if (d.origin == PluginOrigin::kDescription) {
+      std::vector<std::string> names = d.models;
+      for (const auto& e : d.elements) names.push_back("<" + e + ">");
+      os << ", for " << (names.empty() ? "no model" : Join(names));
+    }
     os << ')';
   }
   os << " (set COLIBRI_PLUGIN_PATH to add folders)";
-  os << "; models found:";
-  if (entries_.empty()) os << " none";
-  for (const auto& e : entries_) os << ' ' << e.info.name << " (" << e.info.library << ')';
+  return os.str();
+}
+
+void PluginRegistry::ThrowNotFound(const std::string& what, const std::string& found) const {
+  std::ostringstream os;
+  os << "no plugin provides " << what << "; " << LookedIn() << "; " << found;
   for (const auto& p : problems_) os << "; could not use " << p;
   throw ConfigError(os.str());
 }
 
-BlockPtr PluginRegistry::Create(const std::string& model, const PropulsionConfig& config) const {
+PluginModelInfo PluginRegistry::Find(const std::string& model) const {
   const Entry* e = FindEntry(model);
-  if (!e || !e->info.conflict.empty()) Find(model);  // throws the full explanation
-  const ColibriPluginModel& m = e->lib->manifest->models[e->index];
-  PropulsionConfig c = config;
-  if (c.input.empty()) c.input = c.name + "." + m.input.name;
-  char error[1024] = {0};
-  Block* b = m.create(&c, error, sizeof(error));
-  if (!b)
-    throw ConfigError(std::string(error[0] ? error : "the plugin could not create the model") +
-                      " [plugin " + e->lib->path + "]");
-  BlockDeleter del;
-  del.keep_alive = e->lib;  // the library stays loaded while the block lives
-  del.destroy = m.destroy;
-  return BlockPtr(b, del);
+  if (!e) {
+    std::string found = "models found:";
+    if (entries_.empty()) found += " none";
+    for (const auto& x : entries_) found += " " + x.info.name + " (" + x.info.library + ")";
+    ThrowNotFound("the propulsion model '" + model + "'", found);
+  }
+  if (!e->info.conflict.empty()) throw ConfigError(e->info.conflict);
+  bool opened = false;
+  try {
+    opened = e->lib->Load();
+  } catch (const ConfigError& err) {
+    throw ConfigError("the propulsion model '" + model + "' cannot be used: " + err.what());
+  }
+  if (opened) {
+    std::lock_guard<std::mutex> lock(cache_->mutex);
+    cache_->loaded.push_back(e->lib->path);
+  }
+  return e->info;
 }
+
+BlockPtr PluginRegistry::Create(const std::string& model, const PropulsionConfig& config) const {
+  Find(model);  // throws the full explanation; loads the library
+  const Entry* e = FindEntry(model);
+  return Library::Create(e->lib, e->index, config);
+}
+
+std::shared_ptr<const ComponentKind> PluginRegistry::FindKind(const std::string& element,
+                                                              const std::string& model) const {
+  if (element == "colibri:propulsion") {
+    if (entries_.empty()) return nullptr;
+    if (model.empty()) {
+      std::string found;
+      for (const auto& x : entries_) found += (found.empty() ? "" : ", ") + x.info.name;
+      throw ConfigError("<colibri:propulsion> needs a model=\"...\" (models found: " + found + ")");
+    }
+    const PluginModelInfo info = Find(model);  // throws; loads the library
+    std::lock_guard<std::mutex> lock(cache_->mutex);
+    auto& cached = cache_->kinds[{element, model}];
+    if (cached) return cached;
+    const Entry* e = FindEntry(model);
+    PropulsionModelDeclaration d;
+    d.name = info.name;
+    d.description = info.description;
+    d.library = info.library + " (" + info.library_name + " " + info.version + ")";
+    d.params = info.params;  // strings in e->lib's manifest, which the create function holds
+    d.input_name = info.input.name;
+    d.input_dimension = info.input.dimension;
+    d.input_min = info.input.min;
+    d.input_max = info.input.max;
+    d.input_description = info.input.description;
+    std::shared_ptr<Library> lib = e->lib;
+    const int index = e->index;
+#ifdef COLIBRI_PENDING_PROPULSION_KIND  // until the propulsion element is merged
+    (void)index;
+    throw ConfigError("pending");
+#else
+    cached = MakePropulsionKind(std::move(d), [lib, index](const PropulsionConfig& config) {
+      return Library::Create(lib, index, config);
+    });
+    return cached;
+#endif
+  }
+
+  const KindEntry* match = nullptr;
+  bool element_known = false;
+  for (const auto& k : kinds_) {
+    if (k.info.element != element) continue;
+    element_known = true;
+    if (model.empty() ? (k.info.model.empty() || k.info.spec.default_model) : k.info.model == model) {
+      match = &k;
+      break;
+    }
+  }
+  if (!element_known) return nullptr;
+  if (!match) {
+    std::string found = "kinds found for <" + element + ">:";
+    for (const auto& k : kinds_)
+      if (k.info.element == element) found += " " + k.info.Label() + " (" + k.info.library + ")";
+    ThrowNotFound(KindLabel(element, model), found);
+  }
+  if (!match->info.conflict.empty()) throw ConfigError(match->info.conflict);
+  bool opened = false;
+  try {
+    opened = match->lib->Load();
+  } catch (const ConfigError& err) {
+    throw ConfigError("the kind " + match->info.Label() + " cannot be used: " + err.what());
+  }
+  std::lock_guard<std::mutex> lock(cache_->mutex);
+  if (opened) cache_->loaded.push_back(match->lib->path);
+  auto& cached = cache_->kinds[{element, model}];
+  if (!cached) {
+    const ComponentKind* kind = match->lib->live->kinds[match->index].kind();
+    cached = std::make_shared<PluginKind>(kind, match->lib);
+  }
+  return cached;
+}
+
+namespace {
+
+void DescribeSpec(std::ostringstream& os, const ElementSpec& s, const std::string& indent) {
+  for (const auto& a : s.attributes) {
+    std::vector<std::string> notes;
+    if (a.required) notes.push_back("required");
+    if (!a.accepted.empty()) notes.push_back(a.accepted);
+    os << indent << "attribute " << a.name << (notes.empty() ? "" : " (" + Join(notes, "; ") + ")")
+       << (a.doc.empty() ? "" : ": " + a.doc) << "\n";
+  }
+  for (const auto& p : s.params) {
+    char line[512];
+    std::snprintf(line, sizeof(line), "%s%-12s [%s] %s%s\n", indent.c_str(), p.name.c_str(),
+                  SiUnit(p.dimension).c_str(), p.doc.c_str(),
+                  p.required ? " (required)" : (" (default " + Number(p.default_value) + ")").c_str());
+    os << line;
+  }
+  for (const auto& c : s.children) {
+    os << indent << "<" << c.element << ">" << (c.doc.empty() ? "" : ": " + c.doc) << "\n";
+    DescribeSpec(os, c, indent + "  ");
+  }
+}
+
+}  // namespace
 
 std::string DescribePlugins(const PluginRegistry& reg) {
   std::ostringstream os;
@@ -387,8 +755,14 @@ std::string DescribePlugins(const PluginRegistry& reg) {
   for (const auto& d : reg.search_path()) {
     std::error_code ec;
     os << "  " << d.dir << "  [" << OriginName(d.origin);
-    if (d.origin == PluginOrigin::kDescription)
+    if (d.origin == PluginOrigin::kDescription) {
       os << "; only for the models it names: " << (d.models.empty() ? "none" : Join(d.models));
+      if (!d.elements.empty()) {
+        std::vector<std::string> names;
+        for (const auto& e : d.elements) names.push_back("<" + e + ">");
+        os << "; and the elements: " << Join(names);
+      }
+    }
     os << "]" << (fs::is_directory(d.dir, ec) ? "" : " (no such folder)") << "\n";
   }
   const auto models = reg.Models();
@@ -409,6 +783,20 @@ std::string DescribePlugins(const PluginRegistry& reg) {
     for (const auto& d : m.duplicates)
       os << "    also provided by " << d << (m.conflict.empty() ? ": not used" : ": CONFLICT")
          << "\n";
+  }
+  const auto kinds = reg.Kinds();
+  if (!kinds.empty()) {
+    os << "kinds (" << kinds.size() << "):\n";
+    for (const auto& k : kinds) {
+      os << "  " << k.Label() << "  (" << k.library_name << ' ' << k.version << ", " << k.library
+         << ")\n";
+      os << "    " << k.description << "\n";
+      os << "    found: " << OriginName(k.origin) << "\n";
+      DescribeSpec(os, k.spec, "    ");
+      for (const auto& d : k.duplicates)
+        os << "    also provided by " << d << (k.conflict.empty() ? ": not used" : ": CONFLICT")
+           << "\n";
+    }
   }
   for (const auto& w : reg.warnings()) os << "warning: " << w << "\n";
   for (const auto& c : reg.conflicts()) os << "error: " << c << "\n";

@@ -1,12 +1,16 @@
 #pragma once
 /// @file
-/// Registration macro for propulsion plugins. Include it in exactly one source
-/// file of the plugin, after the model classes:
+/// Registration macro for plugins. Include it in exactly one source file of
+/// the plugin, after the model classes and kinds:
 ///
 ///     COLIBRI_PLUGIN("my_motors", "1.0.0",
 ///         COLIBRI_PLUGIN_MODEL(MyMotor, "my_motor", "what it models"),
-///         COLIBRI_PLUGIN_MODEL(OtherMotor, "other_motor", "..."))
+///         COLIBRI_PLUGIN_MODEL(OtherMotor, "other_motor", "..."),
+///         COLIBRI_PLUGIN_KIND(BatteryKind, "colibri:battery", "", "a battery pack"))
 ///
+/// Entries of the two sorts may come in any order.
+///
+/// **Propulsion models** (COLIBRI_PLUGIN_MODEL): 
 /// A model class derives from colibri::PropulsionModel, is constructible from
 /// `const colibri::PropulsionConfig&`, and has a static member
 /// `static const std::vector<colibri::PropulsionParamSpec>& Parameters();`.
@@ -15,8 +19,21 @@
 /// colibri::ThrottleInput();` for a dimensionless throttle in [0, 1]); a class
 /// without one reads a voltage of any value (`colibri::VoltageInput()`), so
 /// that models written before the declaration existed compile unchanged.
-/// The macro defines the library's only exported symbol. Exceptions thrown by a
-/// model's constructor are caught inside the plugin and reported by the host.
+/// Exceptions thrown by a model's constructor are caught inside the plugin and
+/// reported by the host.
+///
+/// **Component kinds** (COLIBRI_PLUGIN_KIND(factory, element, model, doc)):
+/// `factory` is a function `const colibri::ComponentKind* factory()` returning
+/// a static object of the plugin (a function-local static: it is made on first
+/// call and lives as long as the library), whose `spec()` reads `element` and
+/// `model` ("" for an element without models). Its Parse returns a Component
+/// whose Build adds the block(s) (registry/component.hpp); the host keeps the
+/// library loaded while any Component or Block made from it lives. C++ objects
+/// and exceptions (ConfigError from the ElementReader) cross the boundary here:
+/// the ABI stamp guarantees that both sides lay them out alike.
+///
+/// The macro defines the library's only exported symbol. The build writes the
+/// declarative manifest beside the library from it (colibri_add_plugin).
 
 #include <cstring>
 #include <exception>
@@ -64,29 +81,64 @@ PropulsionInputSpec ModelInput() {
   }
 }
 
+/// One entry of COLIBRI_PLUGIN: a model or a kind.
+struct PluginItem {
+  bool is_kind = false;
+  ColibriPluginModel model{};
+  ColibriPluginKind kind{};
+};
+
 template <class Model>
-ColibriPluginModel MakeModel(const char* name, const char* description) {
+PluginItem MakeModel(const char* name, const char* description) {
   const auto& p = Model::Parameters();
-  return {name,
-          description,
-          p.data(),
-          static_cast<int>(p.size()),
-          &CreateModel<Model>,
-          &DestroyModel<Model>,
-          ModelInput<Model>()};
+  PluginItem item;
+  item.model = {name,
+                description,
+                p.data(),
+                static_cast<int>(p.size()),
+                &CreateModel<Model>,
+                &DestroyModel<Model>,
+                ModelInput<Model>()};
+  return item;
 }
+
+inline PluginItem MakeKind(const ComponentKind* (*factory)(void), const char* element,
+                           const char* model, const char* description) {
+  PluginItem item;
+  item.is_kind = true;
+  item.kind = {element, model, description, factory};
+  return item;
+}
+
+/// The items split into the manifest's two tables.
+template <size_t N>
+struct PluginTables {
+  ColibriPluginModel models[N];
+  ColibriPluginKind kinds[N];
+  int num_models = 0, num_kinds = 0;
+  explicit PluginTables(const PluginItem (&items)[N]) : models{}, kinds{} {
+    for (const PluginItem& it : items) {
+      if (it.is_kind) kinds[num_kinds++] = it.kind;
+      else models[num_models++] = it.model;
+    }
+  }
+};
 
 }  // namespace colibri::internal
 
 #define COLIBRI_PLUGIN_MODEL(Class, name, description) \
   ::colibri::internal::MakeModel<Class>(name, description)
 
+#define COLIBRI_PLUGIN_KIND(factory, element, model, description) \
+  ::colibri::internal::MakeKind(&factory, element, model, description)
+
 #define COLIBRI_PLUGIN(library, version, ...)                                               \
   extern "C" __attribute__((visibility("default"))) const ColibriPluginManifest*           \
   colibri_plugin_manifest_v1(void) {                                                        \
-    static const ColibriPluginModel models[] = {__VA_ARGS__};                               \
+    static const ::colibri::internal::PluginItem items[] = {__VA_ARGS__};                   \
+    static const ::colibri::internal::PluginTables<sizeof(items) / sizeof(items[0])> t(items); \
     static const ColibriPluginManifest manifest = {                                         \
-        ::colibri::internal::MakeStamp(), library, version,                                 \
-        static_cast<int>(sizeof(models) / sizeof(models[0])), models};                      \
+        ::colibri::internal::MakeStamp(), library, version, t.num_models, t.models,         \
+        t.num_kinds, t.kinds};                                                              \
     return &manifest;                                                                       \
   }

@@ -1,5 +1,5 @@
 // A manifest whose stamp claims ABI version 99 (the host's is
-// COLIBRI_PLUGIN_ABI_VERSION = 3): "ABI version (plugin 99, host 3)".
+// COLIBRI_PLUGIN_ABI_VERSION = 4): "ABI version (plugin 99, host 4)".
 
 #include "stamp_manifest.hpp"
 

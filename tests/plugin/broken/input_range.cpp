@@ -24,7 +24,7 @@ colibri_plugin_manifest_v1(void) {
        &NeverCreate,
        &NeverDestroy,
        {"throttle", colibri::Dimension::kNone, 1.0, 0.0, "min > max"}}};
-  static const ColibriPluginManifest manifest = {colibri::internal::MakeStamp(), "broken_input",
-                                                 "0", 1, models};
+  static const ColibriPluginManifest manifest = {
+      colibri::internal::MakeStamp(), "broken_input", "0", 1, models, 0, nullptr};
   return &manifest;
 }
