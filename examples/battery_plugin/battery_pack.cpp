@@ -197,10 +197,10 @@ class Kind final : public colibri::ComponentKind {
     ctx.ClaimName(e, b.name);
     c->block_names = {b.name};
     c->load_names = e.Words("loads");
-    if (c->load_names.empty()) e.FailAttribute("loads", "names no load (the motors it feeds)");
+    if (c->load_names.empty()) e.FailAttribute("loads", "loads names no load (the motors it feeds)");
     std::set<std::string> once;
     for (const auto& m : c->load_names)
-      if (!once.insert(m).second) e.FailAttribute("loads", "names '" + m + "' twice");
+      if (!once.insert(m).second) e.FailAttribute("loads", "loads names '" + m + "' twice");
     b.capacity = e.Param("capacity");
     b.voltage_full = e.Param("voltage_full");
     b.voltage_empty = e.Param("voltage_empty");

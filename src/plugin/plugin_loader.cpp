@@ -348,11 +348,15 @@ std::vector<PluginFolder> DescriptionPluginSearchPath(const std::string& path) {
                       (doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));
   std::vector<std::string> models, elements;
   const ComponentRegistry& built_in = ComponentRegistry::BuiltIn();
-  // Every `model` attribute, at any depth.
+  // Every `model` attribute, at any depth, but those of built-in kinds (a
+  // `<colibri:rotor model="disk">`); a propulsion model is always a plugin's.
   auto walk = [&](const tinyxml2::XMLElement* e, auto&& self) -> void {
     for (; e; e = e->NextSiblingElement()) {
-      if (const char* m = e->Attribute("model"))
-        if (!Contains(models, m)) models.push_back(m);
+      if (const char* m = e->Attribute("model")) {
+        const std::string element = e->Name();
+        const bool built = element != "colibri:propulsion" && built_in.Find(element, m) != nullptr;
+        if (!built && !Contains(models, m)) models.push_back(m);
+      }
       self(e->FirstChildElement(), self);
     }
   };
@@ -431,17 +435,27 @@ std::shared_ptr<PluginRegistry::Library> PluginRegistry::Scan(const std::string&
                       "): a plugin library ships with its declarative manifest, written when "
                       "colibri_add_plugin builds it; rebuild the plugin with colibri_add_plugin, "
                       "or write the manifest with `colibri-plugin-manifest " + path + "`");
-  PluginManifest m = ReadPluginManifest(manifest_path);
+  PluginManifest m;
+  try {
+    m = ReadPluginManifest(manifest_path);
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": its manifest cannot be read: " + e.what());
+  }
   const std::string diff = CompareStamps(m.stamp, internal::MakeStamp());
   if (!diff.empty())
     throw ConfigError(path + ": ABI mismatch, rebuild the plugin against this colibri:" + diff +
                       " (from its manifest " + manifest_path + ")");
   const std::string file = fs::path(path).filename().string();
   if (m.file != file)
-    throw ConfigError(manifest_path + ": the manifest describes '" + m.file + "', not " + file +
+    throw ConfigError(path + ": its manifest " + manifest_path + " describes '" + m.file +
+                      "', not " + file +
                       " (a renamed library needs its manifest rewritten: `colibri-plugin-manifest " +
                       path + "`)");
-  CheckPluginManifest(m, manifest_path);
+  try {
+    CheckPluginManifest(m, manifest_path);
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": its manifest is not usable: " + e.what());
+  }
   auto lib = std::make_shared<Library>();
   lib->path = path;
   lib->manifest_path = manifest_path;

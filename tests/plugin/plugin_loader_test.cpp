@@ -28,6 +28,7 @@
 #include "colibri/core/errors.hpp"
 #include "colibri/plugin/plugin_abi.hpp"
 #include "colibri/plugin/plugin_loader.hpp"
+#include "colibri/plugin/plugin_manifest.hpp"
 #include "colibri/testing/block_harness.hpp"
 #include "colibri/version.hpp"
 #include "plugin/plugin_test_support.hpp"
@@ -155,7 +156,7 @@ TEST(PluginRegistry, PluginPathFoldersComeFirst) {
   const std::string shipped = BuildPluginDir() + "/libcolibri_malpica_dc_motor.so";
   const std::string extra = ScratchDir("path_first");
   const std::string copy = extra + "/libcolibri_malpica_dc_motor.so";
-  fs::copy_file(shipped, copy);
+  plugin_test::CopyPlugin(shipped, copy);
   const std::string second = ScratchDir("path_second");
   setenv("COLIBRI_PLUGIN_PATH", (extra + ":" + second).c_str(), 1);
 
@@ -198,9 +199,9 @@ TEST(PluginRegistry, DuplicateWithoutAnOrderIsAnErrorNamingBothFiles) {
   const std::string lib_dir = ScratchDir("conflict_lib");
   const std::string desc_dir = ScratchDir("conflict_desc");
   for (const char* stem : {"malpica_dc_motor", "dc_motor_inductance"})
-    fs::copy_file(BuildPluginDir() + "/libcolibri_" + stem + ".so",
+    plugin_test::CopyPlugin(BuildPluginDir() + "/libcolibri_" + stem + ".so",
                   lib_dir + "/libcolibri_" + stem + ".so");
-  fs::copy_file(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so",
+  plugin_test::CopyPlugin(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so",
                 desc_dir + "/libcolibri_malpica_dc_motor.so");
   const std::string a = lib_dir + "/libcolibri_malpica_dc_motor.so";
   const std::string b = desc_dir + "/libcolibri_malpica_dc_motor.so";
@@ -240,7 +241,7 @@ TEST(PluginRegistry, SameFileReachedTwiceIsNotADuplicate) {
   // origin for which a real duplicate would be an error.
   const std::string dir = ScratchDir("same_file");
   const std::string lib = dir + "/libcolibri_malpica_dc_motor.so";
-  fs::copy_file(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", lib);
+  plugin_test::CopyPlugin(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", lib);
   const std::string links = ScratchDir("same_file_links");
   fs::create_directory_symlink(dir, links + "/folder");
   fs::create_symlink(lib, links + "/libcolibri_malpica_dc_motor.so");
@@ -272,8 +273,8 @@ TEST(PluginRegistry, DescriptionFolderIsSearchedOnlyForTheModelsItNames) {
   const std::string dir = ScratchDir("desc_only_named");
   const std::string malpica = dir + "/libcolibri_malpica_dc_motor.so";
   const std::string inputs = dir + "/libcolibri_test_input_motors.so";
-  fs::copy_file(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", malpica);
-  fs::copy_file(plugin_test::InputPluginLib(), inputs);
+  plugin_test::CopyPlugin(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", malpica);
+  plugin_test::CopyPlugin(plugin_test::InputPluginLib(), inputs);
   const PluginRegistry reg(PluginRegistry::DefaultSearchPath(dir, {"test_throttle_motor"}));
   // The malpica copy provides no model the description names: ignored, closed,
   // so no conflict with the shipped one.
@@ -311,11 +312,12 @@ TEST(PluginLoader, LibraryWithoutEntrySymbolIsRefused) {
 TEST(PluginLoader, AbiVersionMismatchIsRefused) {
   PluginRegistry reg({});
   const std::string lib = BrokenLib("broken_abi_version");
-  // The library says 99, this host COLIBRI_PLUGIN_ABI_VERSION = 3 (bumped for
-  // the declared propulsion input, plugin_abi.hpp).
-  static_assert(COLIBRI_PLUGIN_ABI_VERSION == 3, "update the expected message");
+  // The library says 99, this host COLIBRI_PLUGIN_ABI_VERSION = 4 (bumped for
+  // the component kinds, plugin_abi.hpp). It has no manifest (the writer
+  // refuses it): LoadLibrary reads the live one.
+  static_assert(COLIBRI_PLUGIN_ABI_VERSION == 4, "update the expected message");
   COLIBRI_EXPECT_THROW_WITH(reg.LoadLibrary(lib), ConfigError, lib.c_str(), "ABI mismatch",
-                            "ABI version (plugin 99, host 3)");
+                            "ABI version (plugin 99, host 4)");
   EXPECT_TRUE(reg.Models().empty());
 }
 
@@ -391,13 +393,44 @@ TEST(PluginLoader, UnloadableFileIsRefused) {
                             "libcolibri_missing.so", "cannot load the plugin library");
 }
 
+// The manifest a library with the model "broken_stamp_model" of
+// tests/plugin/broken/stamp_manifest.hpp would have, altered by `alter`,
+// written beside `lib` (the writer refuses those libraries: their stamps or
+// inputs are wrong, which is what these manifests say).
+template <class Alter>
+void WriteBrokenManifest(const std::string& lib, Alter alter) {
+  colibri::PluginManifest m;
+  m.library = "broken_stamp";
+  m.version = "0";
+  m.file = fs::path(lib).filename().string();
+  m.stamp = colibri::internal::MakeStamp();
+  colibri::PluginManifest::Model model;
+  model.name = "broken_stamp_model";
+  model.input = {"voltage", colibri::Dimension::kVoltage, -std::numeric_limits<double>::infinity(),
+                 std::numeric_limits<double>::infinity(), "input voltage"};
+  m.models.push_back(model);
+  alter(m);
+  std::ofstream(colibri::PluginManifestPath(lib)) << colibri::PluginManifestToJson(m);
+}
+
 TEST(PluginRegistry, ScanningRecordsBrokenLibrariesAsProblems) {
-  // The broken folder plus the garbage file, scanned: no exception, one problem
-  // per unusable library, the usable one (throwing_motor) listed.
+  // The broken folder plus a garbage file, scanned: no exception, one problem
+  // per unusable library, the usable one (throwing_motor) listed. The scan
+  // reads manifests only: the reasons are those the manifests give (another
+  // ABI version, another sizeof(Jet), an empty input range) or that there is
+  // no manifest (the library without an entry symbol, the garbage file: the
+  // build writes none for them).
   const std::string dir = ScratchDir("scan");
   for (const char* stem : {"broken_no_entry", "broken_abi_version", "broken_jet_size",
                            "broken_throwing", "broken_input"})
-    fs::copy_file(BrokenLib(stem), fs::path(dir) / ("libcolibri_" + std::string(stem) + ".so"));
+    plugin_test::CopyPlugin(BrokenLib(stem), dir + "/libcolibri_" + std::string(stem) + ".so");
+  WriteBrokenManifest(dir + "/libcolibri_broken_abi_version.so",
+                      [](colibri::PluginManifest& m) { m.stamp.abi_version = 99; });
+  WriteBrokenManifest(dir + "/libcolibri_broken_jet_size.so",
+                      [](colibri::PluginManifest& m) { m.stamp.jet_size += 8; });
+  WriteBrokenManifest(dir + "/libcolibri_broken_input.so", [](colibri::PluginManifest& m) {
+    m.models[0].input = {"throttle", colibri::Dimension::kNone, 1.0, 0.0, "min > max"};
+  });
   std::ofstream(dir + "/libcolibri_garbage.so") << "garbage\n";
   std::ofstream(dir + "/not_a_plugin.so") << "ignored: not named libcolibri_*\n";
 
@@ -410,15 +443,18 @@ TEST(PluginRegistry, ScanningRecordsBrokenLibrariesAsProblems) {
       if (p.find(file) != std::string::npos) return p;
     return "";
   };
-  EXPECT_NE(problem_of("libcolibri_broken_no_entry.so").find("exports no symbol"), std::string::npos);
-  EXPECT_NE(problem_of("libcolibri_broken_abi_version.so").find("ABI version (plugin 99, host 3)"),
+  EXPECT_NE(problem_of("libcolibri_broken_no_entry.so").find("no plugin manifest beside it"),
             std::string::npos);
-  EXPECT_NE(problem_of("libcolibri_broken_input.so").find("input range"), std::string::npos);
+  EXPECT_NE(problem_of("libcolibri_broken_abi_version.so").find("ABI version (plugin 99, host 4)"),
+            std::string::npos);
+  EXPECT_NE(problem_of("libcolibri_broken_input.so").find("input range [1, 0]"), std::string::npos);
   EXPECT_NE(problem_of("libcolibri_broken_jet_size.so").find("sizeof(Jet)"), std::string::npos);
-  EXPECT_NE(problem_of("libcolibri_garbage.so").find("cannot load"), std::string::npos);
+  EXPECT_NE(problem_of("libcolibri_garbage.so").find("no plugin manifest beside it"),
+            std::string::npos);
   EXPECT_EQ(problem_of("not_a_plugin.so"), "");
   ASSERT_EQ(reg->Models().size(), 1u);
   EXPECT_EQ(reg->Models()[0].name, "throwing_motor");
+  EXPECT_TRUE(reg->loaded().empty());  // scanning opened nothing
 
   // Find of an unknown model explains: where it looked, what it found, and what
   // it could not use.
@@ -426,7 +462,7 @@ TEST(PluginRegistry, ScanningRecordsBrokenLibrariesAsProblems) {
                             dir.c_str(), "COLIBRI_PLUGIN_PATH", "models found:", "throwing_motor",
                             "could not use", "libcolibri_broken_no_entry.so",
                             "libcolibri_broken_abi_version.so", "libcolibri_broken_jet_size.so",
-                            "libcolibri_garbage.so", "ABI mismatch");
+                            "libcolibri_garbage.so", "ABI mismatch", "no plugin manifest");
   // Create of an unknown model gives the same explanation.
   COLIBRI_EXPECT_THROW_WITH(reg->Create("warp_drive", MalpicaConfig()), ConfigError,
                             "'warp_drive'", "looked in:", "could not use");
@@ -447,7 +483,7 @@ TEST(PluginRegistry, BlockKeepsItsLibraryLoadedAfterTheRegistryIsGone) {
   // holds the same library.
   const std::string dir = ScratchDir("lifetime");
   const std::string lib = dir + "/libcolibri_malpica_dc_motor.so";
-  fs::copy_file(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", lib);
+  plugin_test::CopyPlugin(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", lib);
   ASSERT_FALSE(IsLoaded(lib));
   colibri::BlockPtr block;
   {
@@ -485,7 +521,7 @@ TEST(PluginRegistry, ResetBlockPtrKeepsTheLibraryUntilThePointerDies) {
   // when the empty BlockPtr is destroyed).
   const std::string dir = ScratchDir("lifetime_reset");
   const std::string lib = dir + "/libcolibri_malpica_dc_motor.so";
-  fs::copy_file(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", lib);
+  plugin_test::CopyPlugin(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", lib);
   {
     colibri::BlockPtr block = PluginRegistry({dir}).Create("malpica_dc_motor", MalpicaConfig());
     ASSERT_NE(block, nullptr);
@@ -526,7 +562,7 @@ TEST(PluginCli, PluginsCommandShowsPluginPathFoldersAndTheirDuplicatesAsWarnings
   PluginPathGuard guard;
   const std::string extra = ScratchDir("cli_path");
   const std::string copy = extra + "/libcolibri_malpica_dc_motor.so";
-  fs::copy_file(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", copy);
+  plugin_test::CopyPlugin(BuildPluginDir() + "/libcolibri_malpica_dc_motor.so", copy);
   unsetenv("COLIBRI_PLUGIN_PATH");
   const plugin_test::CliRun r = plugin_test::RunCli("plugins", "COLIBRI_PLUGIN_PATH='" + extra + "'");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -554,7 +590,7 @@ TEST(PluginCli, ConflictIsListedByPluginsAndStopsADescriptionThatUsesTheModel) {
   const std::string dir = ScratchDir("cli_conflict");
   const std::string copy = dir + "/libcolibri_malpica_dc_motor.so";
   const std::string shipped = BuildPluginDir() + "/libcolibri_malpica_dc_motor.so";
-  fs::copy_file(shipped, copy);
+  plugin_test::CopyPlugin(shipped, copy);
   const std::string stand = dir + "/stand.urdf";
   fs::copy_file(std::string(COLIBRI_SOURCE_DIR) +
                     "/examples/trv80_rotor_stand/trv80_rotor_stand.urdf",

@@ -5,7 +5,8 @@
 //   COLIBRI_BUILD_DIR         the build tree
 //   COLIBRI_BROKEN_PLUGIN_DIR the deliberately broken plugins (tests/plugin/broken)
 //   COLIBRI_INPUT_PLUGIN_DIR  the throttle/current-input plugin (tests/plugin/throttle)
-// The last two are never on the default search path.
+//   COLIBRI_BATTERY_PLUGIN_DIR the battery example's plugin (tests/plugin/battery)
+// The last three are never on the default search path.
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -17,7 +18,8 @@
 #include <string>
 
 #if !defined(COLIBRI_LIBRARY_DIR) || !defined(COLIBRI_BUILD_DIR) || \
-    !defined(COLIBRI_BROKEN_PLUGIN_DIR) || !defined(COLIBRI_INPUT_PLUGIN_DIR)
+    !defined(COLIBRI_BROKEN_PLUGIN_DIR) || !defined(COLIBRI_INPUT_PLUGIN_DIR) || \
+    !defined(COLIBRI_BATTERY_PLUGIN_DIR)
 #error "the plugin tests need the folders tests/CMakeLists.txt defines"
 #endif
 
@@ -34,6 +36,25 @@ inline std::string BuildPluginDir() {
 /// The library of the throttle/current-input test plugin.
 inline std::string InputPluginLib() {
   return std::string(COLIBRI_INPUT_PLUGIN_DIR) + "/libcolibri_test_input_motors.so";
+}
+
+/// Copies a plugin library to `to` (a file path) with its manifest, if it has
+/// one, beside it (a plugin is the two files: colibri uses no library without
+/// its manifest). Returns `to`.
+inline std::string CopyPlugin(const std::string& from, const std::string& to) {
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  auto manifest = [](const std::string& lib) {
+    const fs::path p(lib);
+    return (p.parent_path() / (p.stem().string() + ".manifest.json")).string();
+  };
+  if (fs::exists(manifest(from)))
+    fs::copy_file(manifest(from), manifest(to), fs::copy_options::overwrite_existing);
+  return to;
+}
+
+/// The library of the battery example's plugin (<colibri:battery>, esc_dc_motor).
+inline std::string BatteryPluginLib() {
+  return std::string(COLIBRI_BATTERY_PLUGIN_DIR) + "/libcolibri_battery.so";
 }
 
 /// A fresh empty folder below the test's temporary directory.

@@ -104,7 +104,7 @@ std::string StandXml(const std::string& propulsion, const std::string& mixer = "
 // next to it; returns the file's path.
 std::string WriteStand(const std::string& name, const std::string& xml) {
   const std::string dir = plugin_test::ScratchDir("throttle_" + name);
-  fs::copy_file(plugin_test::InputPluginLib(), dir + "/libcolibri_test_input_motors.so");
+  plugin_test::CopyPlugin(plugin_test::InputPluginLib(), dir + "/libcolibri_test_input_motors.so");
   const std::string path = dir + "/stand.urdf";
   std::ofstream(path) << xml;
   return path;
