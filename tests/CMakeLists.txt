@@ -106,14 +106,28 @@ add_test(NAME install.custom_plugin_builds_and_trims_against_installed_tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_plugin_test.cmake)
 set_tests_properties(install.custom_plugin_builds_and_trims_against_installed_tree PROPERTIES TIMEOUT 900)
 
-# Both install tests install this build (and write its install_manifest.txt):
+# A plugin of two kinds of block built out of tree: examples/battery_plugin
+# (<colibri:battery> and esc_dc_motor) against the scratch install, listed from
+# its manifest and trimmed with the installed CLI (free derivative of pack.soc).
+add_test(NAME install.battery_plugin_builds_and_trims_against_installed_tree
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/battery_plugin_test
+    -DSANITIZE=${COLIBRI_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/battery_plugin_test.cmake)
+set_tests_properties(install.battery_plugin_builds_and_trims_against_installed_tree PROPERTIES TIMEOUT 900)
+
+# The install tests install this build (and write its install_manifest.txt):
 # never at the same time.
 set_tests_properties(install.host_app_builds_against_installed_tree
                      install.custom_plugin_builds_and_trims_against_installed_tree
+                     install.battery_plugin_builds_and_trims_against_installed_tree
                      PROPERTIES RESOURCE_LOCK colibri_install)
-# Neither sees the COLIBRI_PLUGIN_PATH of the shell that runs ctest.
+# None sees the COLIBRI_PLUGIN_PATH of the shell that runs ctest.
 set_tests_properties(install.host_app_builds_against_installed_tree
                      install.custom_plugin_builds_and_trims_against_installed_tree
+                     install.battery_plugin_builds_and_trims_against_installed_tree
                      PROPERTIES ENVIRONMENT_MODIFICATION "COLIBRI_PLUGIN_PATH=unset:")
 
 # Shipped XML files are well-formed for strict parsers too.

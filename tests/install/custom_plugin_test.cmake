@@ -17,6 +17,7 @@ set(prefix "${WORK_DIR}/prefix")
 set(example "${SOURCE_DIR}/examples/custom_motor_plugin")
 set(plugin_build "${WORK_DIR}/build")
 set(plugin_lib "${plugin_build}/libcolibri_esc_brushless_motor.so")
+set(plugin_manifest "${plugin_build}/libcolibri_esc_brushless_motor.manifest.json")
 
 # run(<what> [EXPECT_FAIL] <command...>): last_output and last_error hold stdout
 # and stderr; the command must succeed (or, with EXPECT_FAIL, must fail).
@@ -44,7 +45,10 @@ foreach(f bin/colibri
           lib/cmake/colibri/colibriConfig.cmake
           lib/cmake/colibri/colibriPluginHelpers.cmake
           lib/colibri/plugins/libcolibri_malpica_dc_motor.so
+          lib/colibri/plugins/libcolibri_malpica_dc_motor.manifest.json
+          bin/colibri-plugin-manifest
           include/colibri/plugin/register_plugin.hpp
+          include/colibri/plugin/plugin_manifest.hpp
           include/colibri/testing/block_harness.hpp)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "the installed tree lacks ${f}")
@@ -72,6 +76,18 @@ run("build examples/custom_motor_plugin" ${CMAKE_COMMAND} --build "${plugin_buil
 if(NOT EXISTS "${plugin_lib}")
   message(FATAL_ERROR "colibri_add_plugin did not write ${plugin_lib}")
 endif()
+# The declarative manifest, written after the link by the installed
+# colibri-plugin-manifest (colibri::plugin_manifest from the package).
+if(NOT EXISTS "${plugin_manifest}")
+  message(FATAL_ERROR "colibri_add_plugin did not write the manifest ${plugin_manifest}")
+endif()
+file(READ "${plugin_manifest}" manifest_json)
+string(JSON manifest_model GET "${manifest_json}" models 0 name)
+string(JSON manifest_abi GET "${manifest_json}" stamp abi_version)
+if(NOT manifest_model STREQUAL "esc_brushless_motor" OR NOT manifest_abi EQUAL 4)
+  message(FATAL_ERROR "the manifest does not describe the plugin (model '${manifest_model}', "
+                      "ABI ${manifest_abi}):\n${manifest_json}")
+endif()
 # Only the manifest entry is exported (CXX_VISIBILITY_PRESET hidden).
 find_program(NM nm)
 if(NM)
@@ -86,9 +102,12 @@ endif()
 # Its install rule puts it in <prefix>/lib/colibri/plugins.
 run("cmake --install the plugin" ${CMAKE_COMMAND} --install "${plugin_build}"
     --prefix "${WORK_DIR}/plugin_prefix")
-if(NOT EXISTS "${WORK_DIR}/plugin_prefix/lib/colibri/plugins/libcolibri_esc_brushless_motor.so")
-  message(FATAL_ERROR "the plugin's install rule did not install it to lib/colibri/plugins")
-endif()
+foreach(f libcolibri_esc_brushless_motor.so libcolibri_esc_brushless_motor.manifest.json)
+  if(NOT EXISTS "${WORK_DIR}/plugin_prefix/lib/colibri/plugins/${f}")
+    message(FATAL_ERROR "the plugin's install rule (colibri_install_plugin) did not install ${f} "
+                        "to lib/colibri/plugins")
+  endif()
+endforeach()
 
 # ---- the installed CLI finds and uses it --------------------------------------
 set(colibri "${prefix}/bin/colibri")
@@ -176,14 +195,16 @@ foreach(f ${installed_lib} ${build_lib} "${prefix}/bin/colibri")
 endforeach()
 
 # ---- a description's folder, for the models it names ----------------------------
-# The stand and the plugin copied into one folder, with a copy of the shipped
-# malpica plugin (which the stand does not name) beside them: the installed
+# The stand and the plugin (library and manifest) copied into one folder, with a
+# copy of the shipped malpica plugin (which the stand does not name) beside them: the installed
 # colibri finds esc_brushless_motor there without COLIBRI_PLUGIN_PATH and ignores
 # the malpica copy (no conflict with its own).
 set(beside "${WORK_DIR}/beside")
 file(MAKE_DIRECTORY "${beside}")
-file(COPY "${example}/stand_with_custom_motor.urdf" "${plugin_lib}"
-          "${prefix}/lib/colibri/plugins/libcolibri_malpica_dc_motor.so" DESTINATION "${beside}")
+file(COPY "${example}/stand_with_custom_motor.urdf" "${plugin_lib}" "${plugin_manifest}"
+          "${prefix}/lib/colibri/plugins/libcolibri_malpica_dc_motor.so"
+          "${prefix}/lib/colibri/plugins/libcolibri_malpica_dc_motor.manifest.json"
+          DESTINATION "${beside}")
 run("installed colibri plugins of the copied stand" ${without_path} "${colibri}" plugins
     "${beside}/stand_with_custom_motor.urdf")
 set(listing "${last_output}")
