@@ -145,6 +145,7 @@ if(NOT EXISTS ${COLIBRI_DOC_PYTHON})
   set(COLIBRI_DOC_PYTHON ${COLIBRI_PYTHON3})
 endif()
 foreach(doc README.md docs/plugins.md docs/cli.md examples/custom_motor_plugin/README.md
+            examples/battery_plugin/README.md
             examples/trv80/README.md examples/trv80_rotor_stand/README.md)
   string(REGEX REPLACE "[/.]" "_" doc_id "${doc}")
   set(doc_skips "")
