@@ -34,6 +34,7 @@ namespace fs = std::filesystem;
 // used, and closed when the last object made from it is gone.
 struct PluginRegistry::Library {
   std::string path;           ///< the .so
+  std::string file;           ///< its file name (of the file itself, not of a link to it)
   std::string manifest_path;  ///< its manifest file ("" when LoadLibrary found none)
   PluginOrigin origin = PluginOrigin::kPluginPath;
   PluginManifest manifest;  ///< from the file; never changed after construction
@@ -92,7 +93,7 @@ struct PluginRegistry::Library {
         const ColibriPluginManifest* m = entry();
         if (!m) throw ConfigError(path + ": the plugin's manifest function returned null");
         PluginManifest described = DescribeLiveManifest(*m, path);
-        described.file = fs::path(path).filename().string();
+        described.file = file;
         if (!manifest_path.empty()) {
           const std::vector<std::string> diffs = PluginManifestDifferences(manifest, described);
           if (!diffs.empty()) {
@@ -458,6 +459,7 @@ std::shared_ptr<PluginRegistry::Library> PluginRegistry::Scan(const std::string&
   }
   auto lib = std::make_shared<Library>();
   lib->path = path;
+  lib->file = file;
   lib->manifest_path = manifest_path;
   lib->origin = origin;
   lib->SetManifest(std::move(m));
@@ -470,8 +472,10 @@ void PluginRegistry::LoadLibrary(const std::string& path, PluginOrigin origin) {
     if (SameFile(Canonical(l->path), canonical)) return;  // already found: the same file
   auto lib = std::make_shared<Library>();
   lib->path = path;
+  lib->file = fs::path(canonical).filename().string();
   lib->origin = origin;
-  const std::string manifest_path = PluginManifestPath(path);
+  // Beside the file itself (a link's target), named as the build named it.
+  const std::string manifest_path = PluginManifestPath(canonical);
   std::error_code ec;
   if (fs::exists(manifest_path, ec)) {
     PluginManifest m = ReadPluginManifest(manifest_path);

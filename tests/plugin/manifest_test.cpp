@@ -321,6 +321,27 @@ TEST(PluginRegistry, AStaleManifestIsAnErrorNamingTheFileWhenTheLibraryIsUsed) {
   EXPECT_FALSE(IsMapped(lib));  // opened to compare, and closed again
 }
 
+TEST(PluginRegistry, LoadLibraryReadsTheManifestBesideTheFileAndRefusesAStaleOne) {
+  // Through a link of another name: the manifest is the one beside the file
+  // the link points to (named as the build named it).
+  const std::string lib = BatteryCopy("load_link");
+  const std::string links = ScratchDir("load_link_links");
+  const std::string link = links + "/libcolibri_other_name.so";
+  fs::create_symlink(lib, link);
+  PluginRegistry reg({});
+  ASSERT_NO_THROW(reg.LoadLibrary(link));
+  EXPECT_EQ(reg.Models().size(), 1u);
+  EXPECT_EQ(reg.Kinds().size(), 1u);
+  EXPECT_EQ(reg.loaded(), std::vector<std::string>{link});
+  // A stale manifest beside a library loaded by path is refused as when found.
+  const std::string stale = BatteryCopy("load_stale");
+  EditManifest(stale, [](PluginManifest& m) { m.kinds[0].description = "something else"; });
+  PluginRegistry other({});
+  COLIBRI_EXPECT_THROW_WITH(other.LoadLibrary(stale), ConfigError, "stale plugin manifest",
+                            "/kinds/0/description");
+  EXPECT_TRUE(other.Models().empty());
+}
+
 // ---- 3. kinds ----------------------------------------------------------------------------------
 
 TEST(PluginRegistry, AnUnknownModelOfAPluginElementSaysWhereItLooked) {
