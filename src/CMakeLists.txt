@@ -6,6 +6,13 @@ add_library(colibri
   core/aircraft.cpp
   core/names.cpp
   components/rigid_body.cpp
+  components/rigid_body_element.cpp
+  components/rotor_element.cpp
+  components/disk_rotor_element.cpp
+  components/blade_element_rotor_element.cpp
+  components/mixer_element.cpp
+  components/sas_element.cpp
+  components/propulsion_element.cpp
   components/disk_rotor.cpp
   components/inflow.cpp
   components/mixer.cpp
@@ -25,6 +32,7 @@ add_library(colibri
   registry/component_registry.cpp
   description/urdf_reader.cpp
   description/parse_aircraft.cpp
+  description/elements_doc.cpp
   components/propulsion_model.cpp
   plugin/plugin_loader.cpp
   plugin/plugin_manifest.cpp

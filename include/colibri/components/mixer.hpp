@@ -9,7 +9,9 @@
 /// (`rotor3.omega`, `rotor3.omega_squared`, `motor3.voltage`, `rotor3.theta0`,
 /// `rotor3.theta1c`, `rotor3.theta1s`, ...), so the driven block reads it by
 /// name. Effector limits bound the trim unknowns (an effector at its limit is a
-/// failed trim) and saturate only in time marching.
+/// failed trim) and saturate only in time marching. The states are declared
+/// effectors (StateSpec::effector): a linearization with effector inputs
+/// promotes them to inputs, trim.json lists them.
 ///
 /// | owns (algebraic) | one state per effector                                  |
 /// | reads            | the pilot signals (inputs `lat lon col ped`, or SAS outputs) |
@@ -68,5 +70,39 @@ void Mixer::Residual(const EvalContext& ctx, const LocalView<T>& in, T* r) const
     r[i] = in.x(i) - cmd;
   }
 }
+
+}  // namespace colibri
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:mixer>` (src/components/mixer_element.cpp):
+///
+///     <colibri:mixer [name="mixer"] inputs="lat lon col ped">
+///       <colibri:effector name="rotor1.omega" [unit] bias="..." [min] [max] gains="..."/>  one per row
+///     </colibri:mixer>
+///
+/// Its pilot inputs are aircraft inputs (declared first); it is built after
+/// the blocks it commands, whose declared commands (CommandSpec) give each
+/// effector's dimension — the unit of its gains, bias and limits — and range,
+/// and after a controller that routes its inputs (BuildContext::Routed).
+struct MixerElement final : Component {
+  struct Row {
+    std::string name, unit;
+    double bias = 0.0;
+    bool has_min = false, has_max = false;
+    double min = 0.0, max = 0.0;  // as written, in `unit`
+    std::vector<double> gains;    // as written, in `unit`
+    SourceLocation where;
+  };
+  std::string name = "mixer";
+  std::vector<std::string> inputs;
+  std::vector<Row> rows;
+  int build_stage() const override { return build_order::kMixer; }
+  int block_rank() const override { return block_rank::kMixer; }
+  void Declare(BuildContext& ctx) const override;
+  void Build(BuildContext& ctx) const override;
+};
 
 }  // namespace colibri

@@ -35,6 +35,10 @@
 /// 2500 RPM (`colibri trim ... --target rotor1.rpm=2500 --free motor1.Ke`).
 /// Read them in the residual with `in.p(ParamSlot("Ke"))`.
 ///
+/// The base class declares the block's DriveFacts (the rotor, `<name>.omega`:
+/// trim.json lists it among the motors) and its input as a command
+/// (CommandSpec from PropulsionConfig's input fields, input_if_unmixed).
+///
 /// Models are written against this class and loaded from shared-library
 /// plugins (colibri/plugin/register_plugin.hpp, docs/plugins.md) or linked in.
 
@@ -49,6 +53,7 @@
 #include "colibri/core/aircraft.hpp"
 #include "colibri/core/block.hpp"
 #include "colibri/core/units.hpp"
+#include "colibri/registry/component.hpp"
 
 namespace colibri {
 
@@ -218,8 +223,31 @@ struct PropulsionModelDeclaration {
 /// the model's parameters, and builds the block with `create` after the rotor
 /// it drives, taking that rotor's inertia, load-torque state and nominal speed
 /// from its RotorFacts.
+/// The ElementSpec of `<colibri:propulsion model="<declaration.name>">`: the
+/// attributes every propulsion model shares and the model's parameters.
+ElementSpec PropulsionElementSpec(const PropulsionModelDeclaration& declaration);
+
 std::shared_ptr<const ComponentKind> MakePropulsionKind(
     PropulsionModelDeclaration declaration,
     std::function<BlockPtr(const PropulsionConfig&)> create);
+
+}  // namespace colibri
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:propulsion name rotor model [input]>` with the model's
+/// `<colibri:param>`s (src/components/propulsion_element.cpp). Built after
+/// the rotor it drives: the rotor's RotorFacts give the inertia, the load
+/// torque state and the nominal speed.
+struct PropulsionElement final : Component {
+  PropulsionModelDeclaration model;
+  PropulsionConfig config;  ///< rotor_inertia, load_torque, omega_nominal set at the build
+  std::function<BlockPtr(const PropulsionConfig&)> create;
+  int build_stage() const override { return build_order::kDrive; }
+  int block_rank() const override { return block_rank::kDrive; }
+  void Build(BuildContext& ctx) const override;
+};
 
 }  // namespace colibri

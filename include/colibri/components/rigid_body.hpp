@@ -29,6 +29,10 @@
 /// (the twelve rows become algebraic, x − x₀ = 0) so a rotor and its drive can be
 /// trimmed and simulated on a hover stand.
 ///
+/// It declares itself the airframe (BlockFacts::airframe: a trim file must
+/// have its states) carrying its mass m (BlockFacts::carried_mass: in
+/// trim.json's weight).
+///
 /// | owns (12)  | body.u v w [m/s], p q r [rad/s], phi theta psi [rad], x y z [m] |
 /// | reads      | <source>.Fx Fy Fz Mx My Mz for each load source                  |
 /// | outputs    | airspeed, alpha, sideslip, climb_rate, ax ay az (specific force) |
@@ -77,3 +81,29 @@ class RigidBody final : public Block {
 }  // namespace colibri
 
 #include "colibri/components/rigid_body_impl.hpp"
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// The parsed `<colibri:aircraft>` element (the airframe kind,
+/// src/components/rigid_body_element.cpp): the body's lumped mass and
+/// inertia from the URDF links, its drag from `<colibri:fuselage>`, the test
+/// stand clamp; it also sets the description's environment and default flight
+/// condition. Its load sources are the blocks that declare loads on it
+/// (BlockFacts::loads_body), so it is built after them.
+///
+///     <colibri:aircraft frame="FRD|FLU" [base_link="..."]>
+///       <colibri:environment> params gravity altitude delta_isa density wind_north wind_east wind_down
+///       <colibri:fuselage> params drag_area_x drag_area_y drag_area_z [m^2]
+///       <colibri:test_stand/>  (the body's states are fixed: a rotor stand)
+///       <colibri:flight_condition> params airspeed climb_rate sideslip turn_rate heading altitude
+///     </colibri:aircraft>
+struct RigidBodyElement final : Component {
+  RigidBodyConfig config;
+  int build_stage() const override { return build_order::kBody; }
+  int block_rank() const override { return block_rank::kBody; }
+  void Build(BuildContext& ctx) const override;
+};
+
+}  // namespace colibri

@@ -209,7 +209,8 @@ class Rotor : public Block {
       cmd.reader = reader;
       cmd.declared = c.speed.squared ? "commanded rotor speed squared [rad^2/s^2]"
                                      : "commanded rotor speed [rad/s]";
-      cmd.hint = "or use <colibri:speed mode=\"constant\">";
+      cmd.hint = "but the file has no <colibri:mixer> to drive it (add a <colibri:mixer> with an "
+                 "<colibri:effector name=\"" + cmd.signal + "\">, or use <colibri:speed mode=\"constant\">)";
       ref_omega_ = DeclareCommand(cmd);
     } else if (c.speed.mode == SpeedMode::kState) {
       ref_omega_ = DeclareRef(c.speed.signal);
@@ -222,7 +223,8 @@ class Rotor : public Block {
         cmd.dimension = Dimension::kAngle;
         cmd.reader = reader;
         cmd.declared = std::string(pname[k]) + " blade pitch [rad]";
-        cmd.hint = "or give the rotor a fixed pitch";
+        cmd.hint = "but the file has no <colibri:mixer> to drive it (add a <colibri:mixer> with an "
+                   "<colibri:effector name=\"" + cmd.signal + "\">, or give the rotor a fixed pitch)";
         ref_theta_[k] = DeclareCommand(cmd);
       }
     if (!c.drive_momentum_param.empty()) ref_drive_momentum_ = DeclareRef(c.drive_momentum_param);
@@ -377,6 +379,60 @@ class Rotor : public Block {
   SpeedSource speed_;
   double omega_min_ = 0.0, spacing_ = 0.0;
   Eigen::Vector3d position_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace colibri
+
+#include <memory>
+#include <vector>
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:rotor>` of any model (src/components/rotor_element.cpp
+/// reads what every model shares; each model's element file the rest):
+///
+///     <colibri:rotor name link sense="ccw|cw" model="disk|blades|..." [inflow] [file]>
+///       <colibri:param .../>                 radius, blades, root_cutout, rotor_inertia,
+///                                            theta0 theta1c theta1s, omega_min, the model's own
+///       <colibri:speed mode="constant|control|state" [effector] [squared] [propulsion]>
+///         <colibri:param name="omega" .../> [time_constant]
+///       <colibri:controls [theta0] [theta1c] [theta1s]/>   effectors of mixed pitch
+///     </colibri:rotor>
+///     <colibri:coaxial upper lower [spacing] [upper_coefficient] [lower_coefficient]/>
+///
+/// A new rotor model is a RotorElement of its own (its config deriving from
+/// RotorConfig) registered with RegisterRotorModel in its own file.
+struct RotorElement : Component {
+  std::string model;  ///< the `model` attribute ("disk", "blades", ...)
+  std::string link;   ///< the URDF link the hub hangs from
+  /// The shared part of the model's configuration.
+  virtual RotorConfig& shared() = 0;
+  const RotorConfig& shared() const { return const_cast<RotorElement*>(this)->shared(); }
+  int build_stage() const override { return build_order::kRotor; }
+  int block_rank() const override { return block_rank::kRotor; }
+  /// The speed source names a drive: checks that the description declares it.
+  void Resolve(const std::vector<Component*>& all) override;
+};
+
+/// The attributes, parameters and children every rotor model reads, for a
+/// model's ElementSpec: `model` its name, `radial_points` its default.
+ElementSpec RotorElementSpec(const std::string& model, const std::string& doc, double radial_points);
+
+/// Reads the shared part of a rotor element into `c` (and `out->link`):
+/// name, pose from the link (relative to the CG, FRD), sense, speed source,
+/// pitch, inflow model, radius, blades, root cutout, rotor_inertia, omega_min,
+/// radial_points; the test stand's body_accelerations.
+void ReadRotorElement(const ElementReader& e, DescriptionContext& ctx, RotorConfig& c,
+                      RotorElement* out);
+
+/// Registers a rotor model: `<colibri:rotor model="<spec.model>">` (call from
+/// a static object in the model's own file).
+struct RegisterRotorModel {
+  RegisterRotorModel(ElementSpec spec,
+                     std::function<std::unique_ptr<RotorElement>(const ElementReader&,
+                                                                 DescriptionContext&)> parse);
 };
 
 }  // namespace colibri

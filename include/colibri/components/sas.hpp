@@ -9,7 +9,9 @@
 /// reads. y_ref are parameters `<sas>.ref.<state>`, stored from the trim (the
 /// trim itself is solved with the SAS term zero). `<sas>.engage` (1 on, 0 off)
 /// is a parameter: a bare-airframe linear model sets it to zero. Because a δ may
-/// drive rotor speed, the SAS closes a loop through Ω (report §3.2).
+/// drive rotor speed, the SAS closes a loop through Ω (report §3.2). The
+/// trim and the linearization find these by what the SAS declares
+/// (BlockFacts::engage_param, trim_references), not by its type.
 ///
 /// | owns (algebraic) | sas.<input> for each pilot input             |
 /// | params           | sas.engage, sas.ref.<state> for each fed-back state |
@@ -62,5 +64,29 @@ void Sas::Residual(const EvalContext&, const LocalView<T>& in, T* r) const {
     r[i] = in.x(i) - (in.ref(i) - engage * fb);
   }
 }
+
+}  // namespace colibri
+
+#include "colibri/registry/component.hpp"
+
+namespace colibri {
+
+/// A parsed `<colibri:sas>` (src/components/sas_element.cpp):
+///
+///     <colibri:sas [name="sas"] feedback="body.p body.q body.r" [engaged="true"]>
+///       <colibri:gains input="lat" values="..."/>   one per pilot input fed back to
+///     </colibri:sas>
+///
+/// It sits between the pilot inputs and their readers: built after the pilot
+/// inputs are declared and before the mixer, it routes each input `in` to its
+/// own signal `<sas>.in`.
+struct SasElement final : Component {
+  SasConfig config;  ///< inputs and gains' rows filled at the build
+  std::vector<std::pair<std::string, std::vector<double>>> gains;  ///< input -> row
+  std::vector<SourceLocation> gains_where;
+  int build_stage() const override { return build_order::kController; }
+  int block_rank() const override { return block_rank::kController; }
+  void Build(BuildContext& ctx) const override;
+};
 
 }  // namespace colibri
