@@ -63,7 +63,7 @@ add_subdirectory(plugin/throttle)
 set(COLIBRI_BATTERY_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/battery_plugin")
 add_subdirectory(plugin/battery)
 foreach(t plugin_plugin_loader_test plugin_throttle_input_test plugin_manifest_test
-          plugin_battery_test)
+          plugin_battery_test plugin_battery_description_test)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE
       COLIBRI_BROKEN_PLUGIN_DIR="${COLIBRI_BROKEN_PLUGIN_DIR}"
@@ -83,6 +83,10 @@ if(TARGET plugin_battery_test)
     "${PROJECT_SOURCE_DIR}/examples/battery_plugin/battery_pack.cpp"
     "${PROJECT_SOURCE_DIR}/examples/battery_plugin/esc_dc_motor.cpp")
   target_include_directories(plugin_battery_test PRIVATE "${PROJECT_SOURCE_DIR}/examples/battery_plugin")
+endif()
+# The end-to-end battery test reads trim.json with the JSON library.
+if(TARGET plugin_battery_description_test)
+  target_link_libraries(plugin_battery_description_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
 # Both parse elements from XML text themselves (tests/plugin/fake_build_context.hpp).
 foreach(t plugin_manifest_test plugin_battery_test)

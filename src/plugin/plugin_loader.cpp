@@ -23,9 +23,6 @@
 #include "../core/library_location.hpp"
 #include "colibri/version.hpp"
 
-// TEMPORARY (until the propulsion element is merged from main).
-#define COLIBRI_PENDING_PROPULSION_KIND 1
-
 namespace colibri {
 
 namespace fs = std::filesystem;
@@ -203,6 +200,28 @@ std::string KindLabel(const std::string& element, const std::string& model) {
 // The kind, every component it parses and every block those build hold the
 // library (`keep`) so that the plugin's code and vtables outlive them.
 
+// Runs plugin code and rethrows what it throws as an exception made here: an
+// exception object made in the plugin may point into the plugin (the vtable
+// of a type the plugin compiled itself), and the library may be closed while
+// the exception is on its way to its handler (the description, and with it
+// the last object holding the library, is unwound first).
+template <class F>
+auto Guarded(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.what());
+  } catch (const ModelError& e) {
+    throw ModelError(e.what());
+  } catch (const SolverError& e) {
+    throw SolverError(e.what());
+  } catch (const std::exception& e) {
+    throw ConfigError(e.what());
+  } catch (...) {
+    throw ConfigError("a plugin's component kind threw an exception that is not a std::exception");
+  }
+}
+
 // Forwards to the caller's BuildContext; blocks added get `keep` in their deleter.
 class KeepAliveContext final : public BuildContext {
  public:
@@ -230,6 +249,7 @@ class KeepAliveContext final : public BuildContext {
   }
   std::string Routed(const std::string& signal) const override { return inner_.Routed(signal); }
   void Drive(const std::string& command) override { inner_.Drive(command); }
+  std::vector<CommandRead> Commands() const override { return inner_.Commands(); }
 
  private:
   BuildContext& inner_;
@@ -246,17 +266,29 @@ class PluginComponent final : public Component {
     kind = inner_->kind;
     block_names = inner_->block_names;
   }
+  // The plugin's component sees the other components of its plugin as they
+  // are (not wrapped), so that a family of kinds can find each other.
+  void Resolve(const std::vector<Component*>& all) override {
+    Sync();
+    std::vector<Component*> unwrapped;
+    for (Component* c : all) {
+      auto* p = dynamic_cast<PluginComponent*>(c);
+      unwrapped.push_back(p ? p->inner_.get() : c);
+    }
+    Guarded([&] { inner_->Resolve(unwrapped); });
+    block_names = inner_->block_names;
+  }
   void Declare(BuildContext& ctx) const override {
     Sync();
     KeepAliveContext c(ctx, keep_);
-    inner_->Declare(c);
+    Guarded([&] { inner_->Declare(c); });
   }
   int build_stage() const override { return inner_->build_stage(); }
   int block_rank() const override { return inner_->block_rank(); }
   void Build(BuildContext& ctx) const override {
     Sync();
     KeepAliveContext c(ctx, keep_);
-    inner_->Build(c);
+    Guarded([&] { inner_->Build(c); });
   }
 
  private:
@@ -276,7 +308,7 @@ class PluginKind final : public ComponentKind {
   const ElementSpec& spec() const override { return kind_->spec(); }
   std::unique_ptr<Component> Parse(const ElementReader& element,
                                    DescriptionContext& ctx) const override {
-    std::unique_ptr<Component> c = kind_->Parse(element, ctx);
+    std::unique_ptr<Component> c = Guarded([&] { return kind_->Parse(element, ctx); });
     if (!c) element.Fail("the plugin's kind returned no component");
     return std::make_unique<PluginComponent>(std::move(c), keep_);
   }
@@ -672,11 +704,12 @@ BlockPtr PluginRegistry::Create(const std::string& model, const PropulsionConfig
 std::shared_ptr<const ComponentKind> PluginRegistry::FindKind(const std::string& element,
                                                               const std::string& model) const {
   if (element == "colibri:propulsion") {
-    if (entries_.empty()) return nullptr;
+    // Always a plugin's: a model no plugin provides is Find's explanation.
     if (model.empty()) {
       std::string found;
       for (const auto& x : entries_) found += (found.empty() ? "" : ", ") + x.info.name;
-      throw ConfigError("<colibri:propulsion> needs a model=\"...\" (models found: " + found + ")");
+      throw ConfigError("missing required attribute 'model' (accepted: a propulsion model a plugin "
+                        "provides; `colibri plugins` lists them: " + found + ")");
     }
     const PluginModelInfo info = Find(model);  // throws; loads the library
     std::lock_guard<std::mutex> lock(cache_->mutex);
@@ -695,15 +728,12 @@ std::shared_ptr<const ComponentKind> PluginRegistry::FindKind(const std::string&
     d.input_description = info.input.description;
     std::shared_ptr<Library> lib = e->lib;
     const int index = e->index;
-#ifdef COLIBRI_PENDING_PROPULSION_KIND  // until the propulsion element is merged
-    (void)index;
-    throw ConfigError("pending");
-#else
+    // The create function holds the library: the kind, its components and
+    // their blocks keep it loaded (and the parameter strings of `d` valid).
     cached = MakePropulsionKind(std::move(d), [lib, index](const PropulsionConfig& config) {
       return Library::Create(lib, index, config);
     });
     return cached;
-#endif
   }
 
   const KindEntry* match = nullptr;
@@ -821,35 +851,6 @@ std::string DescribePlugins(const PluginRegistry& reg) {
   for (const auto& i : reg.ignored()) os << "ignored: " << i << "\n";
   for (const auto& p : reg.problems()) os << "could not use: " << p << "\n";
   return os.str();
-}
-
-}  // namespace colibri
-
-namespace colibri {
-
-std::shared_ptr<const ComponentKind> PluginRegistry::FindKind(const std::string& element,
-                                                              const std::string& model) const {
-  if (element != "colibri:propulsion") return nullptr;
-  if (model.empty())
-    throw ConfigError("missing required attribute 'model' (accepted: a propulsion model a plugin "
-                      "provides; `colibri plugins` lists them)");
-  const PluginModelInfo info = Find(model);
-  PropulsionModelDeclaration d;
-  d.name = info.name;
-  d.description = info.description;
-  d.library = info.library + " (" + info.library_name + " " + info.version + ")";
-  d.params = info.params;
-  d.input_name = info.input.name;
-  d.input_dimension = info.input.dimension;
-  d.input_min = info.input.min;
-  d.input_max = info.input.max;
-  d.input_description = info.input.description;
-  return MakePropulsionKind(d, [this, model](const PropulsionConfig& c) { return Create(model, c); });
-}
-
-std::vector<std::string> PluginRegistry::Elements() const {
-  if (entries_.empty()) return {};
-  return {"colibri:propulsion"};
 }
 
 }  // namespace colibri

@@ -2,7 +2,7 @@
 // A BuildContext without a description parser behind it, for building a
 // component kind's component in a test (battery_test.cpp, manifest_test.cpp):
 // it holds the blocks added (with their rank), records the commands driven and
-// the inputs added, and routes nothing.
+// the inputs added, routes nothing and lists no commands.
 
 #include <string>
 #include <tinyxml2.h>
@@ -37,6 +37,7 @@ class FakeBuildContext final : public colibri::BuildContext {
   void Route(const std::string&, const std::string&) override {}
   std::string Routed(const std::string& signal) const override { return signal; }
   void Drive(const std::string& command) override { driven.push_back(command); }
+  std::vector<colibri::CommandRead> Commands() const override { return {}; }
 };
 
 /// One element parsed from XML text, kept with its document.

@@ -354,7 +354,7 @@ TEST(PluginRegistry, AnUnknownModelOfAPluginElementSaysWhereItLooked) {
                             dir.c_str(), "kinds found for <colibri:battery>: <colibri:battery> (",
                             lib.c_str());
   COLIBRI_EXPECT_THROW_WITH(reg.FindKind("colibri:propulsion", ""), ConfigError,
-                            "<colibri:propulsion> needs a model", "esc_dc_motor");
+                            "missing required attribute 'model'", "esc_dc_motor");
   EXPECT_FALSE(IsMapped(lib));
 }
 
