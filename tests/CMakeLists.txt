@@ -59,15 +59,39 @@ set(COLIBRI_BROKEN_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/broken_plugins")
 add_subdirectory(plugin/broken)
 set(COLIBRI_INPUT_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/input_plugins")
 add_subdirectory(plugin/throttle)
-foreach(t plugin_plugin_loader_test plugin_throttle_input_test)
+# The battery example's plugin (examples/battery_plugin), built in tree.
+set(COLIBRI_BATTERY_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/battery_plugin")
+add_subdirectory(plugin/battery)
+foreach(t plugin_plugin_loader_test plugin_throttle_input_test plugin_manifest_test
+          plugin_battery_test plugin_battery_description_test)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE
       COLIBRI_BROKEN_PLUGIN_DIR="${COLIBRI_BROKEN_PLUGIN_DIR}"
       COLIBRI_INPUT_PLUGIN_DIR="${COLIBRI_INPUT_PLUGIN_DIR}"
+      COLIBRI_BATTERY_PLUGIN_DIR="${COLIBRI_BATTERY_PLUGIN_DIR}"
+      COLIBRI_MANIFEST_TOOL="$<TARGET_FILE:colibri_plugin_manifest>"
       COLIBRI_LIBRARY_DIR="$<TARGET_FILE_DIR:colibri>"
       COLIBRI_BUILD_DIR="${PROJECT_BINARY_DIR}")
     add_dependencies(${t} colibri_broken_plugins test_input_motors malpica_dc_motor
-                     dc_motor_inductance)
+                     dc_motor_inductance battery colibri_plugin_manifest)
+  endif()
+endforeach()
+# The battery's block tests construct its blocks directly: its sources are
+# compiled into the test (not the registration, plugin.cpp).
+if(TARGET plugin_battery_test)
+  target_sources(plugin_battery_test PRIVATE
+    "${PROJECT_SOURCE_DIR}/examples/battery_plugin/battery_pack.cpp"
+    "${PROJECT_SOURCE_DIR}/examples/battery_plugin/esc_dc_motor.cpp")
+  target_include_directories(plugin_battery_test PRIVATE "${PROJECT_SOURCE_DIR}/examples/battery_plugin")
+endif()
+# The end-to-end battery test reads trim.json with the JSON library.
+if(TARGET plugin_battery_description_test)
+  target_link_libraries(plugin_battery_description_test PRIVATE nlohmann_json::nlohmann_json)
+endif()
+# Both parse elements from XML text themselves (tests/plugin/fake_build_context.hpp).
+foreach(t plugin_manifest_test plugin_battery_test)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE tinyxml2::tinyxml2)
   endif()
 endforeach()
 foreach(t propulsion_dc_motor_test propulsion_geared_drive_test)
@@ -89,14 +113,28 @@ add_test(NAME install.custom_plugin_builds_and_trims_against_installed_tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_plugin_test.cmake)
 set_tests_properties(install.custom_plugin_builds_and_trims_against_installed_tree PROPERTIES TIMEOUT 900)
 
-# Both install tests install this build (and write its install_manifest.txt):
+# A plugin of two kinds of block built out of tree: examples/battery_plugin
+# (<colibri:battery> and esc_dc_motor) against the scratch install, listed from
+# its manifest and trimmed with the installed CLI (free derivative of pack.soc).
+add_test(NAME install.battery_plugin_builds_and_trims_against_installed_tree
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/battery_plugin_test
+    -DSANITIZE=${COLIBRI_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/battery_plugin_test.cmake)
+set_tests_properties(install.battery_plugin_builds_and_trims_against_installed_tree PROPERTIES TIMEOUT 900)
+
+# The install tests install this build (and write its install_manifest.txt):
 # never at the same time.
 set_tests_properties(install.host_app_builds_against_installed_tree
                      install.custom_plugin_builds_and_trims_against_installed_tree
+                     install.battery_plugin_builds_and_trims_against_installed_tree
                      PROPERTIES RESOURCE_LOCK colibri_install)
-# Neither sees the COLIBRI_PLUGIN_PATH of the shell that runs ctest.
+# None sees the COLIBRI_PLUGIN_PATH of the shell that runs ctest.
 set_tests_properties(install.host_app_builds_against_installed_tree
                      install.custom_plugin_builds_and_trims_against_installed_tree
+                     install.battery_plugin_builds_and_trims_against_installed_tree
                      PROPERTIES ENVIRONMENT_MODIFICATION "COLIBRI_PLUGIN_PATH=unset:")
 
 # Shipped XML files are well-formed for strict parsers too.
@@ -114,6 +152,7 @@ if(NOT EXISTS ${COLIBRI_DOC_PYTHON})
   set(COLIBRI_DOC_PYTHON ${COLIBRI_PYTHON3})
 endif()
 foreach(doc README.md docs/plugins.md docs/cli.md examples/custom_motor_plugin/README.md
+            examples/battery_plugin/README.md
             examples/trv80/README.md examples/trv80_rotor_stand/README.md)
   string(REGEX REPLACE "[/.]" "_" doc_id "${doc}")
   set(doc_skips "")
