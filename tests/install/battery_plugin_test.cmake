@@ -118,7 +118,15 @@ function(to_units var value digits)
       math(EXPR n "${n} + 1")
     endwhile()
     string(SUBSTRING "${all}" 0 ${point} result)
-    string(REGEX REPLACE "^0+([0-9])" "\\1" result "${result}")
+    # Leading zeros off, one at a time (REGEX REPLACE would match ^ again
+    # after each replacement).
+    string(LENGTH "${result}" n)
+    string(SUBSTRING "${result}" 0 1 first)
+    while(n GREATER 1 AND first STREQUAL "0")
+      string(SUBSTRING "${result}" 1 -1 result)
+      string(LENGTH "${result}" n)
+      string(SUBSTRING "${result}" 0 1 first)
+    endwhile()
   endif()
   math(EXPR result "${sign}${result}")
   set(${var} ${result} PARENT_SCOPE)
@@ -154,25 +162,30 @@ math(EXPR bus_u "(${d1_u} * ${i1_u} + ${d2_u} * ${i2_u}) / 1000000")
 # soc is held at its initial value, 0.9 (the description's state_of_charge).
 expect_near("pack.soc held at its initial value" ${soc_u} 900000 0)
 # (3): Q d(soc)/dt = -I_bus with Q = 5 A h = 18000 C: in nano-amperes, to 1e-4 A
-# (the discharge rate is read to 1e-9 /s: 18000 * 1e-9 = 1.8e-5 A of rounding).
+# (the discharge rate is read to 1e-9 /s: 18000 * 1e-9 = 1.8e-5 A; the
+# throttles and currents to 1e-6: about 2e-5 A in I_bus; the trim itself
+# leaves 5e-8 A, its tolerance 1e-8 on the row's scale, the 1C current 5 A).
 math(EXPR q_soc_n "18000 * ${soc_dot_n}")
 math(EXPR bus_n "-(${bus_u} * 1000)")
 expect_near("Q d(soc)/dt vs -I_bus [nA]" ${q_soc_n} ${bus_n} 100000)
-# (1), (2): V = V_oc(0.9) - R_int I_bus = 13.2 + 3.6 * 0.9 - 0.02 I_bus = 16.44 V - 0.02 I_bus.
+# (1), (2): V = V_oc(0.9) - R_int I_bus = 13.2 + 3.6 * 0.9 - 0.02 I_bus = 16.44 V - 0.02 I_bus,
+# to 10 uV (V read to 1 uV, 0.02 x the 2e-5 A of I_bus, the trim's 1.7e-7 V).
 math(EXPR v_model "16440000 - ${bus_u} / 50")
 expect_near("V vs V_oc - R_int I_bus [uV]" ${v_u} ${v_model} 10)
 # Each ESC's supply is the bus voltage.
 expect_near("motor1 supply vs bus voltage [uV]" ${v1_u} ${v_u} 1)
 expect_near("motor2 supply vs bus voltage [uV]" ${v2_u} ${v_u} 1)
 # Each motor's current from its row: R_m i = d V - K_e Omega with the steady
-# torque balance K_e i = Q_A, K_e = 5.263 V/krpm = 0.050258 V s/rad, R_m = 0.05 ohm.
+# torque balance K_e i = Q_A, K_e = 5.263 V/krpm = 5.263 * 30/(1000 pi) =
+# 0.0502579 V s/rad, written 0.050258 (5.2e-8 off: 1 uN m at 17 A, 14 uV at
+# 262 rad/s), R_m = 0.05 ohm; the values are read to 1e-6, the trim leaves 1e-7.
 string(JSON omega1 GET "${json}" rotors 0 omega)
 string(JSON torque1 GET "${json}" rotors 0 torque)
 to_units(omega1_u "${omega1}" 6)
 to_units(torque1_u "${torque1}" 6)
 math(EXPR ke_i1 "50258 * ${i1_u} / 1000000")
-expect_near("motor1: K_e i vs the rotor's torque Q_A [uN m]" ${ke_i1} ${torque1_u} 200)
+expect_near("motor1: K_e i vs the rotor's torque Q_A [uN m]" ${ke_i1} ${torque1_u} 10)
 math(EXPR row1 "(${d1_u} * ${v_u} / 1000000) - 50258 * ${omega1_u} / 1000000 - 50000 * ${i1_u} / 1000000")
-expect_near("motor1: throttle V - K_e Omega - R_m i [uV]" ${row1} 0 2000)
+expect_near("motor1: throttle V - K_e Omega - R_m i [uV]" ${row1} 0 50)
 message(STATUS "the installed colibri trimmed the two-rotor stand with the out-of-tree battery: "
                "throttles ${d1}, ${d2}; currents ${i1}, ${i2} A; bus ${v} V; d(soc)/dt ${soc_dot} /s")
