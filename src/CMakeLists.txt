@@ -27,6 +27,7 @@ add_library(colibri
   solvers/eigen_linear_solver.cpp
   io/results.cpp
   io/mat_files.cpp
+  core/errors.cpp
   core/units.cpp
   registry/element_reader.cpp
   registry/component_registry.cpp

@@ -1,6 +1,11 @@
 #pragma once
 /// @file
 /// Exceptions thrown by colibri. Every message names what is wrong and where.
+///
+/// Each class has its destructor defined in libcolibri (src/core/errors.cpp):
+/// that makes the library the one home of their vtables and type information,
+/// so that an exception thrown by code in a plugin stays valid after that
+/// plugin's library is closed while the exception unwinds.
 
 #include <stdexcept>
 #include <string>
@@ -11,12 +16,14 @@ namespace colibri {
 class Error : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  ~Error() override;
 };
 
 /// A block or aircraft was configured with a non-physical or inconsistent value.
 class ConfigError : public Error {
  public:
   using Error::Error;
+  ~ConfigError() override;
 };
 
 /// The model is undefined at the state it was asked to evaluate (for example a
@@ -25,12 +32,14 @@ class ConfigError : public Error {
 class ModelError : public Error {
  public:
   using Error::Error;
+  ~ModelError() override;
 };
 
 /// A solver failed (trim not converged, integration failure, singular system).
 class SolverError : public Error {
  public:
   using Error::Error;
+  ~SolverError() override;
 };
 
 }  // namespace colibri
