@@ -391,10 +391,11 @@ void DefineCommands(CLI::App& app, Args& a) {
 
   CLI::App* plugins = app.add_subcommand(
       "plugins",
-      "list the propulsion plugins found, where, and their parameters\n"
-      "Lists the folders searched for propulsion plugins (COLIBRI_PLUGIN_PATH, the aircraft\n"
-      "file's folder if given, the installed and build plugin folders), the models found with\n"
-      "their parameters, and libraries that could not be used.");
+      "list the plugins found, where, their models, kinds and parameters\n"
+      "Lists the folders searched for plugins (COLIBRI_PLUGIN_PATH, the plugin folder next to\n"
+      "libcolibri, the aircraft file's folder if given), the propulsion models and component\n"
+      "kinds found with their parameters — read from each library's manifest, running no\n"
+      "plugin code — and libraries that could not be used.");
   AddAircraft(plugins, a, false);
   plugins->footer(
       "docs/plugins.md describes where plugins are looked for (COLIBRI_PLUGIN_PATH among them).");
