@@ -2,7 +2,7 @@
 # Installs what is missing, builds everything with warnings as errors, and runs
 # the whole test suite under CTest. With --sanitize, the same in a separate
 # build folder with AddressSanitizer and UndefinedBehaviorSanitizer, leaving
-# out the tests labelled `slow`.
+# out the tests labelled `slow` and `install`.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$here/build"
@@ -11,8 +11,9 @@ skip=()
 if [ "${1:-}" = "--sanitize" ]; then
   # The tests labelled `slow` (whole-aircraft time marching with individual-
   # blade rotors, about 2 min normally and five times that instrumented) run
-  # in the plain pass only.
-  skip=(-LE slow)
+  # in the plain pass only, as do those labelled `install` (the package's
+  # install and out-of-tree builds: tests/CMakeLists.txt).
+  skip=(-LE "slow|install")
   build="$here/build-sanitize"
   extra=(-DCOLIBRI_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOLIBRI_BUILD_BENCHMARKS=OFF)
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1

@@ -136,6 +136,15 @@ set_tests_properties(install.host_app_builds_against_installed_tree
                      install.custom_plugin_builds_and_trims_against_installed_tree
                      install.battery_plugin_builds_and_trims_against_installed_tree
                      PROPERTIES ENVIRONMENT_MODIFICATION "COLIBRI_PLUGIN_PATH=unset:")
+# Labelled `install`: they test the package (install rules, find_package,
+# out-of-tree builds, manifests), which the plain pass does; the sanitizer pass
+# leaves them out (scripts/run_tests.sh --sanitize): rebuilding three projects
+# instrumented costs CI minutes and finds nothing the in-tree tests of the same
+# code would not.
+set_tests_properties(install.host_app_builds_against_installed_tree
+                     install.custom_plugin_builds_and_trims_against_installed_tree
+                     install.battery_plugin_builds_and_trims_against_installed_tree
+                     PROPERTIES LABELS install)
 
 # Shipped XML files are well-formed for strict parsers too.
 find_program(COLIBRI_PYTHON3 NAMES python3)
