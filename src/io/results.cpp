@@ -151,10 +151,10 @@ void WriteTrimJson(const Aircraft& ac, const TrimResult& t, const std::string& p
     if (!rf) continue;
     const std::string& n = ac.block(b).name();
     auto out = [&](const char* k) { return y[ac.OutputIndex(n + "." + k)]; };
-    double rho = std::numeric_limits<double>::quiet_NaN();
-    const double area = rf->radius > 0.0 ? kPi * rf->radius * rf->radius : rho;
+    constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();  // written as null
+    const double area = rf->radius > 0.0 ? kPi * rf->radius * rf->radius : kUnknown;
     const int iz = ac.FindState(rf->body + ".z");
-    if (iz >= 0) rho = ac.environment().Density(op.x[iz]);
+    const double rho = iz >= 0 ? ac.environment().Density(op.x[iz]) : kUnknown;
     const int thrust = ac.StateIndex(rf->thrust_state);
     const double thrust_mean = mean_state(thrust);
     const double power = out("power");
